@@ -1,0 +1,6 @@
+find_package(CLI11 REQUIRED)
+add_executable(handexo src/main.cpp src/Registry.cpp src/SchemaCommand.cpp src/ValidateCommand.cpp)
+target_link_libraries(handexo PRIVATE handexo::core CLI11::CLI11)
+target_compile_definitions(handexo PRIVATE HANDEXO_VERSION="${PROJECT_VERSION}")
+target_compile_options(handexo PRIVATE ${HANDEXO_WARNINGS})
+install(TARGETS handexo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

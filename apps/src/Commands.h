@@ -1,0 +1,18 @@
+#pragma once
+// The handexo subcommands. Each adds itself to the CLI11 app and runs when selected.
+
+#include <CLI/CLI.hpp>
+
+namespace handexo {
+class Registry;
+}
+
+namespace handexo::cli {
+
+/// Every component type the command line knows.
+const Registry& registry();
+
+void addValidateCommand(CLI::App& app);
+void addSchemaCommand(CLI::App& app);
+
+}  // namespace handexo::cli

@@ -1,0 +1,90 @@
+// handexo schema [TYPE] [--json]: the attribute tables of the registered component types.
+
+#include <iomanip>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "Commands.h"
+#include "handexo/core/Registry.h"
+
+namespace handexo::cli {
+
+namespace {
+
+nlohmann::json tableJson(const AttributeTable& table) {
+    nlohmann::json attributes = nlohmann::json::array();
+    for (const auto& a : table.attributes()) {
+        nlohmann::json e{{"name", a.name()},
+                         {"type", toString(a.type())},
+                         {"unit", a.unitName()},
+                         {"required", a.isRequired()},
+                         {"doc", a.docText()}};
+        if (!a.isRequired()) e["default"] = table.defaultText(a);
+        if (!a.valueBounds().unbounded()) e["bounds"] = a.valueBounds().describe(a.unitName());
+        if (!a.referenceKind().empty()) e["refers_to"] = a.referenceKind();
+        if (!a.choiceList().empty()) e["choices"] = a.choiceList();
+        if (a.acceptsDegrees()) e["degrees_attribute"] = a.name() + "_deg";
+        attributes.push_back(e);
+    }
+    nlohmann::json children = nlohmann::json::array();
+    for (const auto& c : table.childLists())
+        children.push_back({{"element", c.tag}, {"doc", c.doc}, {"attributes", tableJson(*c.table)["attributes"]}});
+    return {{"attributes", attributes}, {"children", children}};
+}
+
+void printTable(const nlohmann::json& t, const std::string& indent) {
+    for (const auto& a : t["attributes"]) {
+        std::string detail = a["type"].get<std::string>();
+        if (!a["unit"].get<std::string>().empty()) detail += ", " + a["unit"].get<std::string>();
+        if (a.contains("bounds")) detail += ", " + a["bounds"].get<std::string>();
+        detail += a["required"].get<bool>() ? ", required" : ", default " + a["default"].get<std::string>();
+        std::cout << indent << std::left << std::setw(24) << a["name"].get<std::string>() << a["doc"].get<std::string>()
+                  << "\n" << indent << std::setw(24) << "" << "(" << detail << ")\n";
+    }
+    for (const auto& c : t["children"]) {
+        std::cout << indent << "<" << c["element"].get<std::string>() << "> (repeated): "
+                  << c["doc"].get<std::string>() << '\n';
+        printTable(c, indent + "    ");
+    }
+}
+
+}  // namespace
+
+void addSchemaCommand(CLI::App& app) {
+    auto* cmd = app.add_subcommand("schema", "print the attributes of the component types");
+    auto type = std::make_shared<std::string>();
+    auto json = std::make_shared<bool>(false);
+    cmd->add_option("TYPE", *type, "one component type (default: all)");
+    cmd->add_flag("--json", *json, "print as JSON");
+    cmd->callback([type, json] {
+        const Registry& r = registry();
+        std::vector<std::string> tags = r.tags();
+        if (!type->empty()) {
+            if (!r.find(*type)) {
+                const std::string guess = closestName(*type, tags);
+                throw InputError("unknown component type '" + *type + "'" +
+                                 (guess.empty() ? "" : "; did you mean '" + guess + "'?"));
+            }
+            tags = {*type};
+        }
+        nlohmann::json all = nlohmann::json::object();
+        for (const auto& tag : tags) {
+            const ComponentType& t = r.get(tag);
+            all[tag] = tableJson(*t.attributes);
+            all[tag]["doc"] = t.doc;
+        }
+        if (*json) {
+            std::cout << all.dump(2) << '\n';
+            return;
+        }
+        for (const auto& tag : tags) {
+            std::cout << "<" << tag << ">  " << all[tag]["doc"].get<std::string>() << "\n"
+                      << "    name                    unique name (text, required)\n";
+            printTable(all[tag], "    ");
+            std::cout << '\n';
+        }
+    });
+}
+
+}  // namespace handexo::cli

@@ -1,0 +1,28 @@
+// handexo: the command line. Thin: parses arguments and calls the libraries.
+// Exit codes: 0 success, 2 bad input (messages on stderr), 1 internal failure.
+
+#include <iostream>
+
+#include "Commands.h"
+#include "handexo/core/Diagnostics.h"
+
+int main(int argc, char** argv) {
+    CLI::App app{"handexo: a human hand wearing a 1-DOF rehabilitation exoskeleton, on Simbody"};
+    app.require_subcommand(1);
+    app.set_version_flag("--version", std::string(HANDEXO_VERSION));
+    handexo::cli::addValidateCommand(app);
+    handexo::cli::addSchemaCommand(app);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        const int code = app.exit(e);
+        return code == 0 ? 0 : 2;
+    } catch (const handexo::InputError& e) {
+        std::cerr << e.what() << '\n';
+        return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "handexo: internal error: " << e.what() << '\n';
+        return 1;
+    }
+    return 0;
+}

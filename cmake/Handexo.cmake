@@ -1,0 +1,56 @@
+# Helpers shared by every library folder.
+
+set(HANDEXO_EXPORT_NAME handexoTargets)
+set(HANDEXO_WARNINGS -Wall -Wextra -Wno-unused-parameter)
+
+# Debian's libsimbody3.7 is compiled without NDEBUG, and several Simbody classes (StateImpl's
+# cache entries among them) change their layout with NDEBUG. Every translation unit that includes
+# Simbody must therefore see NDEBUG undefined, also in Release, or it crashes inside Simbody. The
+# flag is PUBLIC on handexo::core so that programs linking handexo get it too. Eigen's own
+# assertions stay off in optimised builds through EIGEN_NO_DEBUG.
+set(HANDEXO_SIMBODY_ABI_OPTIONS -UNDEBUG)
+
+# One precompiled Simbody.h shared by every target that includes Simbody (a translation unit that
+# parses Simbody.h from scratch costs 10-15 s and 600 MB here).
+function(handexo_add_simbody_pch)
+    add_library(handexo_pch_simbody OBJECT ${PROJECT_SOURCE_DIR}/cmake/pch_simbody.cpp)
+    target_link_libraries(handexo_pch_simbody PRIVATE SimTKsimbody)
+    target_compile_options(handexo_pch_simbody PRIVATE ${HANDEXO_WARNINGS}
+        ${HANDEXO_SIMBODY_ABI_OPTIONS} $<$<NOT:$<CONFIG:Debug>>:-DEIGEN_NO_DEBUG>)
+    target_precompile_headers(handexo_pch_simbody PRIVATE <Simbody.h>)
+endfunction()
+
+# handexo_add_library(NAME <short> SOURCES ... PUBLIC_DEPS ... PRIVATE_DEPS ...)
+# Builds handexo_<short> from <short>/src, exposes <short>/include, installs both, and adds the
+# alias handexo::<short>.
+function(handexo_add_library)
+    cmake_parse_arguments(ARG "SIMBODY_PCH" "NAME" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+    set(target handexo_${ARG_NAME})
+    add_library(${target} STATIC ${ARG_SOURCES})
+    add_library(handexo::${ARG_NAME} ALIAS ${target})
+    set_target_properties(${target} PROPERTIES EXPORT_NAME ${ARG_NAME})
+    target_include_directories(${target} PUBLIC
+        $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+    target_link_libraries(${target} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+    target_compile_options(${target} PRIVATE ${HANDEXO_WARNINGS})
+    if(HANDEXO_USE_PCH AND ARG_SIMBODY_PCH)
+        target_precompile_headers(${target} REUSE_FROM handexo_pch_simbody)
+    endif()
+    install(TARGETS ${target} EXPORT ${HANDEXO_EXPORT_NAME}
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+    install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endfunction()
+
+function(handexo_install_package)
+    include(CMakePackageConfigHelpers)
+    set(cmakedir ${CMAKE_INSTALL_LIBDIR}/cmake/handexo)
+    install(EXPORT ${HANDEXO_EXPORT_NAME} NAMESPACE handexo:: DESTINATION ${cmakedir})
+    configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/handexoConfig.cmake.in
+        ${PROJECT_BINARY_DIR}/handexoConfig.cmake INSTALL_DESTINATION ${cmakedir})
+    write_basic_package_version_file(${PROJECT_BINARY_DIR}/handexoConfigVersion.cmake
+        COMPATIBILITY SameMinorVersion)
+    install(FILES ${PROJECT_BINARY_DIR}/handexoConfig.cmake
+        ${PROJECT_BINARY_DIR}/handexoConfigVersion.cmake DESTINATION ${cmakedir})
+    install(DIRECTORY ${PROJECT_SOURCE_DIR}/models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/handexo/models)
+endfunction()

@@ -1,0 +1,44 @@
+#pragma once
+/// \file
+/// A rigid body: mass, centre of mass and inertia. A body enters the system through the joint
+/// that names it as its child; every body needs exactly one such joint.
+///
+/// Frames: B, the body frame. The centre of mass and the inertia are given in B.
+
+#include "handexo/core/Component.h"
+
+namespace SimTK {
+template <class P>
+class MassProperties_;
+typedef MassProperties_<double> MassProperties;
+}  // namespace SimTK
+
+namespace handexo {
+
+struct BodySpec : SpecOf<BodySpec> {
+    static constexpr const char* kTypeName = "Body";
+    double mass = 0;                    ///< kg, >= 0 (0 only for massless intermediate frames)
+    Vec3 center_of_mass{0, 0, 0};       ///< p_Bo_Bcm, m, in B
+    Inertia6 inertia{0, 0, 0, 0, 0, 0}; ///< about the centre of mass, in B: Ixx Iyy Izz Ixy Ixz Iyz
+};
+
+class Body : public ComponentOf<BodySpec> {
+public:
+    /// The name that always refers to Simbody's ground body.
+    static constexpr const char* kGround = "ground";
+
+    using ComponentOf::ComponentOf;
+    ComponentKind kind() const override { return ComponentKind::Body; }
+    void validate(Diagnostics& diagnostics) const override;
+    void addToSystem(SystemBuilder&) const override {}
+    /// Simbody mass properties about the body origin.
+    SimTK::MassProperties massProperties() const;
+
+    static std::shared_ptr<const AttributeTable> attributes();
+};
+
+/// Why `I` (about the centre of mass) is not a physical inertia, or "" when it is one: it must be
+/// symmetric positive definite and satisfy the triangle inequality (all zero is allowed).
+std::string inertiaProblem(const Inertia6& I);
+
+}  // namespace handexo

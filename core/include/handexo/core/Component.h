@@ -1,0 +1,106 @@
+#pragma once
+/// \file
+/// A registered piece of a model (a body, a joint, a muscle, a gear train, a ring bushing, ...).
+///
+/// \par Life cycle
+/// parse (XML -> spec, driven by the type's AttributeTable) -> validate (values the table cannot
+/// check alone) -> connect (resolve the names it refers to) -> addToSystem (const: adds its
+/// Simbody elements to the system once) -> initState (sets what it owns in a fresh State).
+/// Everything that changes during a run lives in the SimTK::State, never in the component.
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "handexo/core/ComponentSpec.h"
+#include "handexo/core/Diagnostics.h"
+
+namespace SimTK {
+class State;
+}
+
+namespace handexo {
+
+class ConnectContext;
+class SystemBuilder;
+class Model;
+
+/// Broad role of a component, used to group them in summaries.
+enum class ComponentKind { Body, Joint, Constraint, Force, Muscle, Marker, Setting };
+std::string toString(ComponentKind k);
+
+class Component {
+public:
+    virtual ~Component() = default;
+
+    virtual const ComponentSpec& baseSpec() const = 0;
+    virtual ComponentKind kind() const = 0;
+    const std::string& name() const { return baseSpec().name; }
+    std::string typeName() const { return baseSpec().typeName(); }
+    const SourceLocation& location() const { return baseSpec().where; }
+
+    /// Checks of values that bounds alone cannot express (e.g. a positive-definite inertia).
+    virtual void validate(Diagnostics& diagnostics) const {}
+    /// Resolves the names this component refers to; reports dangling references.
+    virtual void connect(ConnectContext& context) {}
+    /// Bodies that must exist in the system before addToSystem (e.g. a joint's parent).
+    virtual std::vector<std::string> requiredBodies() const { return {}; }
+    /// Bodies that addToSystem creates (e.g. a joint's child).
+    virtual std::vector<std::string> providedBodies() const { return {}; }
+    /// Adds this component's Simbody elements. Called once, in an order that honours
+    /// requiredBodies/providedBodies.
+    virtual void addToSystem(SystemBuilder& builder) const = 0;
+    /// Sets this component's part of a fresh State (realized to Topology).
+    virtual void initState(const Model& model, SimTK::State& state) const {}
+    /// Adds this component's inspection data at `state` (realized to Velocity) to `out`.
+    virtual void describe(const Model& model, const SimTK::State& state,
+                          nlohmann::json& out) const {}
+
+    /// Reports a problem attributed to this component at its file:line.
+    void error(Diagnostics& diagnostics, const std::string& message) const;
+};
+
+/// Holds a copy of its spec; most components derive from this.
+template <class Spec>
+class ComponentOf : public Component {
+public:
+    explicit ComponentOf(Spec spec) : m_spec(std::move(spec)) {}
+    const ComponentSpec& baseSpec() const override { return m_spec; }
+    const Spec& spec() const { return m_spec; }
+
+private:
+    Spec m_spec;
+};
+
+/// What connect() may look up: the other components of the model, by name.
+class ConnectContext {
+public:
+    ConnectContext(const std::vector<const Component*>& components, Diagnostics& diagnostics);
+
+    Diagnostics& diagnostics() { return m_diagnostics; }
+    /// The component called `name`, or nullptr.
+    const Component* find(const std::string& name) const;
+
+    /// Resolves reference attribute `attribute` of `from` naming a component of type T; reports
+    /// "ATTRIBUTE 'NAME' names no KIND (did you mean ...)" and returns nullptr when it fails.
+    template <class T>
+    const T* require(const Component& from, const std::string& attribute, const std::string& name,
+                     const std::string& kind) {
+        const Component* c = find(name);
+        if (auto typed = dynamic_cast<const T*>(c)) return typed;
+        reportDangling(from, attribute, name, kind, c != nullptr);
+        return nullptr;
+    }
+    /// True when `name` is "ground" or a Body component; reports otherwise.
+    bool requireBody(const Component& from, const std::string& attribute, const std::string& name);
+
+private:
+    void reportDangling(const Component& from, const std::string& attribute,
+                        const std::string& name, const std::string& kind, bool existsOtherKind);
+
+    const std::vector<const Component*>& m_components;
+    Diagnostics& m_diagnostics;
+};
+
+}  // namespace handexo

@@ -1,0 +1,69 @@
+#pragma once
+/// \file
+/// What every joint has: a parent body P, a child body B and the frames that connect them.
+///
+/// Frames: P (parent body), B (child body). The joint frame F sits on P at `location_in_parent`
+/// with orientation `orientation_in_parent` (body-fixed x-y-z angles). With every coordinate at
+/// zero the child frame B coincides in orientation with F, and the point `location_in_child` of B
+/// lies on F's origin. Axes are given in F.
+
+#include "handexo/core/Body.h"
+#include "handexo/core/Component.h"
+
+namespace handexo {
+
+/// The fields every joint spec has (mixed into each joint's spec).
+struct JointFrames {
+    std::string parent;                     ///< parent body name, or "ground"
+    std::string child;                      ///< child body name
+    Vec3 location_in_parent{0, 0, 0};       ///< p_Po_Fo, m, in P
+    Vec3 orientation_in_parent{0, 0, 0};    ///< R_PF as body-fixed x-y-z angles, rad
+    Vec3 location_in_child{0, 0, 0};        ///< p_Bo_Fo at zero coordinates, m, in B
+};
+
+/// A coordinate a joint creates: its name, range and default.
+struct CoordinateFields {
+    std::string coordinate;  ///< coordinate name ("" = the joint's name)
+    double range_min = -M_PI;  ///< rad; documented, not enforced by a force
+    double range_max = M_PI;   ///< rad
+    double default_value = 0;  ///< rad, initial value
+};
+
+namespace detail {
+template <class S>
+void addJointFrameAttributes(AttributeTable& t) {
+    t.reference<S>("parent", &S::parent).required().refersTo("Body")
+        .doc("parent body (or ground)");
+    t.reference<S>("child", &S::child).required().refersTo("Body").doc("child body");
+    t.vec3<S>("location_in_parent", &S::location_in_parent).unit("m")
+        .doc("joint centre in the parent frame");
+    t.angles3<S>("orientation_in_parent", &S::orientation_in_parent)
+        .doc("joint frame orientation in the parent (body-fixed x-y-z)");
+    t.vec3<S>("location_in_child", &S::location_in_child).unit("m")
+        .doc("joint centre in the child frame");
+}
+}  // namespace detail
+
+/// Base of joint components built from spec S (S derives from JointFrames).
+template <class S>
+class JointOf : public ComponentOf<S> {
+public:
+    using ComponentOf<S>::ComponentOf;
+    ComponentKind kind() const override { return ComponentKind::Joint; }
+    void connect(ConnectContext& context) override {
+        context.requireBody(*this, "parent", this->spec().parent);
+        m_child = context.require<Body>(*this, "child", this->spec().child, "Body");
+        if (this->spec().child == this->spec().parent)
+            this->error(context.diagnostics(), "parent and child are the same body");
+    }
+    std::vector<std::string> requiredBodies() const override { return {this->spec().parent}; }
+    std::vector<std::string> providedBodies() const override { return {this->spec().child}; }
+
+protected:
+    const Body& childBody() const { return *m_child; }
+
+private:
+    const Body* m_child = nullptr;
+};
+
+}  // namespace handexo

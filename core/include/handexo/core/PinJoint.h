@@ -1,0 +1,41 @@
+#pragma once
+/// \file
+/// A one-degree-of-freedom rotation of the child about `axis` (a direction in the joint frame F,
+/// through F's origin). Coordinate: the rotation angle, rad, right-handed about `axis`.
+
+#include "handexo/core/Joint.h"
+
+namespace handexo {
+
+struct PinJointSpec : SpecOf<PinJointSpec>, JointFrames, CoordinateFields {
+    static constexpr const char* kTypeName = "PinJoint";
+    Vec3 axis{0, 0, 1};  ///< rotation axis in F (normalised when built)
+};
+
+class PinJoint : public JointOf<PinJointSpec> {
+public:
+    using JointOf::JointOf;
+    void validate(Diagnostics& diagnostics) const override;
+    void addToSystem(SystemBuilder& builder) const override;
+    std::string coordinateName() const;
+
+    static std::shared_ptr<const AttributeTable> attributes();
+};
+
+namespace detail {
+/// Adds the coordinate attributes with an optional prefix ("first_", "second_").
+template <class S>
+void addCoordinateAttributes(AttributeTable& t, const std::string& prefix,
+                             std::string S::*coordinate, double S::*rangeMin, double S::*rangeMax,
+                             double S::*defaultValue) {
+    t.text<S>(prefix + "coordinate", coordinate).doc("coordinate name (default: the joint name)");
+    t.angle<S>(prefix + "range_min", rangeMin).doc("lower end of the anatomical range");
+    t.angle<S>(prefix + "range_max", rangeMax).doc("upper end of the anatomical range");
+    t.angle<S>(prefix + "default_value", defaultValue).doc("initial value");
+}
+/// Reports a range that is empty or a default outside it.
+void checkRange(const Component& c, Diagnostics& d, const std::string& prefix, double lo,
+                double hi, double value);
+}  // namespace detail
+
+}  // namespace handexo

@@ -1,0 +1,90 @@
+#pragma once
+/// \file
+/// The Simbody side of building a model: the subsystems components add their elements to, and
+/// the name -> Simbody index maps they leave behind for studies. This header includes Simbody;
+/// include it from .cpp files only.
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include <Simbody.h>
+
+namespace handexo {
+
+/// A generalized coordinate created by a joint.
+struct CoordinateInfo {
+    std::string name;
+    std::string joint;                ///< the joint component that owns it
+    SimTK::MobilizedBodyIndex body;   ///< the mobilized body whose mobilizer carries it
+    int qInMobilizer = 0;             ///< which q of that mobilizer (0 for a pin)
+    double rangeMin = -SimTK::Infinity;  ///< rad
+    double rangeMax = SimTK::Infinity;   ///< rad
+    double defaultValue = 0;             ///< rad
+};
+
+/// A named point fixed on a body.
+struct StationInfo {
+    std::string name;
+    SimTK::MobilizedBodyIndex body;
+    SimTK::Vec3 location;  ///< p_BS, m, in the body frame
+};
+
+class SystemBuilder {
+public:
+    SystemBuilder();
+    SystemBuilder(const SystemBuilder&) = delete;
+    SystemBuilder& operator=(const SystemBuilder&) = delete;
+
+    SimTK::MultibodySystem& system() { return m_system; }
+    const SimTK::MultibodySystem& system() const { return m_system; }
+    SimTK::SimbodyMatterSubsystem& matter() { return m_matter; }
+    const SimTK::SimbodyMatterSubsystem& matter() const { return m_matter; }
+    SimTK::GeneralForceSubsystem& forces() { return m_forces; }
+    const SimTK::GeneralForceSubsystem& forces() const { return m_forces; }
+
+    void addBody(const std::string& name, SimTK::MobilizedBodyIndex index);
+    bool hasBody(const std::string& name) const;
+    /// "ground" or a body some joint created; throws std::out_of_range otherwise.
+    SimTK::MobilizedBodyIndex bodyIndex(const std::string& name) const;
+    const SimTK::MobilizedBody& body(const std::string& name) const;
+    SimTK::MobilizedBody& updBody(const std::string& name);
+    const std::map<std::string, SimTK::MobilizedBodyIndex>& bodies() const { return m_bodies; }
+
+    void addCoordinate(CoordinateInfo info);
+    const CoordinateInfo& coordinate(const std::string& name) const;
+    bool hasCoordinate(const std::string& name) const;
+    const std::vector<CoordinateInfo>& coordinates() const { return m_coordinates; }
+    /// Index of the coordinate's q in the State (valid after realizeTopology).
+    SimTK::QIndex qIndex(const SimTK::State& state, const std::string& name) const;
+    SimTK::UIndex uIndex(const SimTK::State& state, const std::string& name) const;
+
+    void addStation(StationInfo info);
+    const StationInfo& station(const std::string& name) const;
+    const std::vector<StationInfo>& stations() const { return m_stations; }
+
+    /// Simbody elements a component added, under the component's name.
+    void addForce(const std::string& owner, SimTK::ForceIndex index);
+    void addConstraint(const std::string& owner, SimTK::ConstraintIndex index);
+    SimTK::ForceIndex forceIndex(const std::string& owner) const;
+    std::vector<SimTK::ConstraintIndex> constraintsOf(const std::string& owner) const;
+    const std::map<std::string, std::vector<SimTK::ConstraintIndex>>& constraints() const {
+        return m_constraints;
+    }
+
+private:
+    SimTK::MultibodySystem m_system;
+    SimTK::SimbodyMatterSubsystem m_matter;
+    SimTK::GeneralForceSubsystem m_forces;
+    std::map<std::string, SimTK::MobilizedBodyIndex> m_bodies;
+    std::vector<CoordinateInfo> m_coordinates;
+    std::vector<StationInfo> m_stations;
+    std::map<std::string, SimTK::ForceIndex> m_forceIndices;
+    std::map<std::string, std::vector<SimTK::ConstraintIndex>> m_constraints;
+};
+
+/// Simbody rotation from body-fixed x-y-z angles (rad).
+SimTK::Rotation bodyFixedXYZ(const std::array<double, 3>& angles);
+inline SimTK::Vec3 toVec3(const std::array<double, 3>& v) { return {v[0], v[1], v[2]}; }
+
+}  // namespace handexo

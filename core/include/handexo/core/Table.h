@@ -1,0 +1,52 @@
+#pragma once
+/// \file
+/// A table of named numeric columns (a time series), with writers and readers for CSV and
+/// OpenSim's `.sto` (version 1 header: name, version, nRows, nColumns, inDegrees, endheader).
+/// Both formats hold the same columns. Writes are atomic.
+
+#include <string>
+#include <vector>
+
+namespace handexo {
+
+class Table {
+public:
+    Table() = default;
+    explicit Table(std::vector<std::string> columns);
+
+    const std::vector<std::string>& columns() const { return m_names; }
+    std::size_t columnCount() const { return m_names.size(); }
+    std::size_t rowCount() const { return m_data.empty() ? 0 : m_data.front().size(); }
+
+    /// Appends one row; throws std::invalid_argument when its size is not columnCount().
+    void appendRow(const std::vector<double>& row);
+    void reserve(std::size_t rows);
+    double at(std::size_t row, std::size_t column) const { return m_data[column][row]; }
+    /// Index of the column called `name`, or -1.
+    int find(const std::string& name) const;
+    /// The column called `name`; throws std::out_of_range naming the missing column.
+    const std::vector<double>& column(const std::string& name) const;
+    const std::vector<double>& column(std::size_t index) const { return m_data[index]; }
+
+    /// Name written in the .sto header (default "handexo").
+    std::string name = "handexo";
+    /// Whether angles are in degrees (written as inDegrees; handexo writes radians).
+    bool inDegrees = false;
+
+private:
+    std::vector<std::string> m_names;
+    std::vector<std::vector<double>> m_data;  // column-major
+};
+
+std::string toCsv(const Table& table);
+std::string toSto(const Table& table);
+void writeCsv(const Table& table, const std::string& path);
+void writeSto(const Table& table, const std::string& path);
+
+/// Reads a CSV or .sto file (chosen by the `.sto`/`.mot` extension or an `endheader` line).
+/// Throws InputError with FILE:LINE for an unreadable file, a ragged row or a non-number.
+Table readTable(const std::string& path);
+/// Reads table text; `fileName` is used in messages and to choose the format.
+Table parseTable(const std::string& text, const std::string& fileName);
+
+}  // namespace handexo

@@ -1,0 +1,33 @@
+#pragma once
+/// \file
+/// Two successive rotations, for the MCP and CMC joints: first about `first_axis` (in F), then
+/// about `second_axis`, which is given in F at zero coordinates and turns with the first rotation
+/// (body-fixed sequence, as OpenSim's CustomJoint composes its rotation axes). The axes need not be
+/// orthogonal (the thumb CMC axes of the Lee model are not). Built as two Simbody pins with a
+/// massless frame between them.
+
+#include "handexo/core/Joint.h"
+#include "handexo/core/PinJoint.h"
+
+namespace handexo {
+
+struct TwoAxisJointSpec : SpecOf<TwoAxisJointSpec>, JointFrames {
+    static constexpr const char* kTypeName = "TwoAxisJoint";
+    Vec3 first_axis{0, 0, 1};   ///< direction in F
+    Vec3 second_axis{1, 0, 0};  ///< direction in F at zero coordinates
+    std::string first_coordinate, second_coordinate;  ///< default: NAME_1, NAME_2
+    double first_range_min = -M_PI, first_range_max = M_PI, first_default_value = 0;     ///< rad
+    double second_range_min = -M_PI, second_range_max = M_PI, second_default_value = 0;  ///< rad
+};
+
+class TwoAxisJoint : public JointOf<TwoAxisJointSpec> {
+public:
+    using JointOf::JointOf;
+    void validate(Diagnostics& diagnostics) const override;
+    void addToSystem(SystemBuilder& builder) const override;
+    std::string firstCoordinateName() const;
+    std::string secondCoordinateName() const;
+    static std::shared_ptr<const AttributeTable> attributes();
+};
+
+}  // namespace handexo

@@ -1,0 +1,31 @@
+#include "handexo/core/Marker.h"
+
+#include <nlohmann/json.hpp>
+
+#include "handexo/core/Model.h"
+#include "handexo/core/SystemBuilder.h"
+
+namespace handexo {
+
+std::shared_ptr<const AttributeTable> Marker::attributes() {
+    auto t = AttributeTable::forRecord<MarkerSpec>();
+    t->reference("body", &MarkerSpec::body).required().refersTo("Body")
+        .doc("body the point is fixed on");
+    t->vec3("location", &MarkerSpec::location).unit("m").doc("point in the body frame");
+    return t;
+}
+
+void Marker::connect(ConnectContext& context) { context.requireBody(*this, "body", spec().body); }
+
+void Marker::addToSystem(SystemBuilder& builder) const {
+    builder.addStation({name(), builder.bodyIndex(spec().body), toVec3(spec().location)});
+}
+
+void Marker::describe(const Model& model, const SimTK::State& state, nlohmann::json& out) const {
+    const StationInfo& s = model.built().station(name());
+    const SimTK::Vec3 p = model.built().matter().getMobilizedBody(s.body)
+                              .findStationLocationInGround(state, s.location);
+    out["location_in_ground"] = {p[0], p[1], p[2]};
+}
+
+}  // namespace handexo

@@ -1,0 +1,166 @@
+#include "handexo/core/Model.h"
+
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "handexo/core/Body.h"
+
+#include "handexo/core/SystemBuilder.h"
+
+namespace handexo {
+
+struct Model::Impl {
+    ModelSpec spec;
+    const Registry* registry = nullptr;
+    std::vector<std::unique_ptr<Component>> components;
+    SystemBuilder builder;
+    SimTK::State initial;
+};
+
+namespace {
+
+// numeric bounds of every attribute, for specs built or edited in code rather than read
+void checkBounds(const AttributeTable& table, const Record& record, const ComponentSpec& owner,
+                 Diagnostics& diagnostics) {
+    for (const auto& a : table.attributes()) {
+        const std::vector<double> x = a.numbers(record);
+        for (double v : x) {
+            if (!std::isfinite(v)) {
+                diagnostics.error(record.where, owner.typeName(), owner.name,
+                                  a.name() + " must be finite (got " + std::to_string(v) + ")");
+            }
+        }
+        if (x.size() == 1 && std::isfinite(x[0]) && !a.valueBounds().contains(x[0])) {
+            diagnostics.error(record.where, owner.typeName(), owner.name,
+                              a.name() + " must be " + a.valueBounds().describe(a.unitName()) +
+                                  " (got " + std::to_string(x[0]) + ")");
+        }
+        if (a.type() == ValueType::Direction && x.size() == 3 &&
+            x[0] * x[0] + x[1] * x[1] + x[2] * x[2] < 1e-24) {
+            diagnostics.error(record.where, owner.typeName(), owner.name,
+                              a.name() + " must be a non-zero direction (got a zero-length axis)");
+        }
+        if (a.type() == ValueType::Reference && a.format(record).empty() && a.isRequired()) {
+            diagnostics.error(record.where, owner.typeName(), owner.name,
+                              a.name() + " is required");
+        }
+    }
+    for (const auto& list : table.childLists())
+        for (std::size_t i = 0; i < list.size(record); ++i)
+            checkBounds(*list.table, list.at(record, i), owner, diagnostics);
+}
+
+// adds components in an order where every body a component needs already exists
+void addInBodyOrder(const std::vector<std::unique_ptr<Component>>& components,
+                    SystemBuilder& builder, Diagnostics& diagnostics) {
+    std::vector<const Component*> pending;
+    for (const auto& c : components) pending.push_back(c.get());
+    bool progress = true;
+    while (!pending.empty() && progress) {
+        progress = false;
+        for (auto it = pending.begin(); it != pending.end();) {
+            bool ready = true;
+            for (const auto& b : (*it)->requiredBodies()) ready = ready && builder.hasBody(b);
+            if (ready) {
+                (*it)->addToSystem(builder);
+                it = pending.erase(it);
+                progress = true;
+            } else {
+                ++it;
+            }
+        }
+    }
+    for (const Component* c : pending) {
+        for (const auto& b : c->requiredBodies()) {
+            if (!builder.hasBody(b))
+                c->error(diagnostics, "body '" + b +
+                                          "' is not connected to ground by a chain of joints");
+        }
+    }
+}
+
+}  // namespace
+
+Model::Model(ModelSpec spec, const Registry& registry) : m_impl(std::make_unique<Impl>()) {
+    Impl& m = *m_impl;
+    m.spec = std::move(spec);
+    m.registry = &registry;
+    Diagnostics diagnostics;
+
+    // validate
+    std::set<std::string> names;
+    for (std::size_t i = 0; i < m.spec.size(); ++i) {
+        const ComponentSpec& s = m.spec.at(i);
+        const ComponentType* type = registry.find(s.typeName());
+        if (!type) throw std::logic_error("component type '" + s.typeName() + "' is not registered");
+        if (s.name.empty()) {
+            diagnostics.error(s.where, s.typeName(), "", "has no name");
+        } else if (s.name == Body::kGround) {
+            diagnostics.error(s.where, s.typeName(), s.name, "'ground' is a reserved name");
+        } else if (!names.insert(s.name).second) {
+            const ComponentSpec* first = m.spec.find(s.name);
+            diagnostics.error(s.where, s.typeName(), s.name,
+                              "duplicate name (first defined at " + first->where.file + ":" +
+                                  std::to_string(first->where.line) + ")");
+        }
+        checkBounds(*type->attributes, s, s, diagnostics);
+        m.components.push_back(type->build(s));
+        m.components.back()->validate(diagnostics);
+    }
+    diagnostics.throwIfErrors();
+
+    // connect
+    std::vector<const Component*> view;
+    for (const auto& c : m.components) view.push_back(c.get());
+    ConnectContext context(view, diagnostics);
+    for (const auto& c : m.components) c->connect(context);
+    // every body enters through exactly one joint
+    std::map<std::string, const Component*> providers;
+    for (const auto& c : m.components) {
+        for (const auto& b : c->providedBodies()) {
+            const auto [it, fresh] = providers.emplace(b, c.get());
+            if (!fresh)
+                c->error(diagnostics, "body '" + b + "' is already the child of " +
+                                          it->second->typeName() + " '" + it->second->name() + "'");
+        }
+    }
+    for (const auto& c : m.components) {
+        if (c->kind() == ComponentKind::Body && !providers.count(c->name()))
+            c->error(diagnostics, "no joint names this body as its child");
+    }
+    diagnostics.throwIfErrors();
+
+    // add to system, then the initial state
+    addInBodyOrder(m.components, m.builder, diagnostics);
+    diagnostics.throwIfErrors();
+    SimTK::MultibodySystem& system = m.builder.system();
+    system.realizeTopology();
+    m.initial = system.getDefaultState();
+    for (const auto& c : m.components) c->initState(*this, m.initial);
+    system.realizeModel(m.initial);
+    system.realize(m.initial, SimTK::Stage::Position);
+    system.project(m.initial, 1e-10);
+    system.realize(m.initial, SimTK::Stage::Velocity);
+}
+
+Model::~Model() = default;
+
+const ModelSpec& Model::spec() const { return m_impl->spec; }
+const Registry& Model::registry() const { return *m_impl->registry; }
+const std::vector<std::unique_ptr<Component>>& Model::components() const {
+    return m_impl->components;
+}
+
+const Component* Model::findComponent(const std::string& name) const {
+    for (const auto& c : m_impl->components)
+        if (c->name() == name) return c.get();
+    return nullptr;
+}
+
+const SimTK::MultibodySystem& Model::system() const { return m_impl->builder.system(); }
+const SimTK::SimbodyMatterSubsystem& Model::matter() const { return m_impl->builder.matter(); }
+const SystemBuilder& Model::built() const { return m_impl->builder; }
+const SimTK::State& Model::initialState() const { return m_impl->initial; }
+
+}  // namespace handexo

@@ -1,0 +1,21 @@
+#include "handexo/core/WeldJoint.h"
+
+#include "handexo/core/JointFrames.h"
+
+namespace handexo {
+
+std::shared_ptr<const AttributeTable> WeldJoint::attributes() {
+    auto t = AttributeTable::forRecord<WeldJointSpec>();
+    detail::addJointFrameAttributes<WeldJointSpec>(*t);
+    return t;
+}
+
+void WeldJoint::addToSystem(SystemBuilder& builder) const {
+    const auto& s = spec();
+    SimTK::MobilizedBody::Weld weld(builder.updBody(s.parent), jointFrameInParent(s),
+                                    childBody().massProperties(),
+                                    SimTK::Transform(toVec3(s.location_in_child)));
+    builder.addBody(s.child, weld.getMobilizedBodyIndex());
+}
+
+}  // namespace handexo

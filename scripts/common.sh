@@ -1,0 +1,40 @@
+# Shared by scripts/run-paper and scripts/test: install what is missing, configure, build.
+# Sourced, not run. Idempotent: a second run installs nothing and rebuilds only what changed.
+set -euo pipefail
+
+HANDEXO_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+BUILD_DIR=${HANDEXO_BUILD_DIR:-$HANDEXO_ROOT/build}
+JOBS=${HANDEXO_JOBS:-$(nproc)}
+
+# Debian 12 packages handexo builds and runs with
+HANDEXO_PACKAGES=(
+    build-essential cmake pkg-config
+    libsimbody-dev coinor-libipopt-dev libeigen3-dev libtinyxml2-dev
+    libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
+    gnuplot-nox
+)
+
+say() { printf '\033[1m==> %s\033[0m\n' "$*" >&2; }
+
+install_packages() {
+    local missing=()
+    for p in "${HANDEXO_PACKAGES[@]}"; do
+        dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+    done
+    if [ ${#missing[@]} -eq 0 ]; then
+        say "all ${#HANDEXO_PACKAGES[@]} Debian packages are installed"
+        return
+    fi
+    say "installing missing Debian packages: ${missing[*]}"
+    local sudo=""
+    [ "$(id -u)" -eq 0 ] || sudo="sudo"
+    $sudo apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+configure_and_build() {
+    say "configuring a Release build in $BUILD_DIR"
+    cmake -S "$HANDEXO_ROOT" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
+    say "building with $JOBS jobs"
+    cmake --build "$BUILD_DIR" -j "$JOBS"
+}

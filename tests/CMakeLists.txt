@@ -1,0 +1,37 @@
+# One GoogleTest executable per library: tests/<library>/*Test.cpp, mirroring <library>/src.
+include(GoogleTest)
+
+function(handexo_add_test_suite library)
+    file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${library}/*.cpp)
+    if(NOT sources)
+        return()
+    endif()
+    set(target handexo_${library}_tests)
+    add_executable(${target} ${sources})
+    target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_options(${target} PRIVATE ${HANDEXO_WARNINGS})
+    target_compile_definitions(${target} PRIVATE
+        HANDEXO_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
+        HANDEXO_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+        HANDEXO_EXE="$<TARGET_FILE:handexo>")
+    if(HANDEXO_USE_PCH AND TARGET handexo_pch_simbody)
+        # the shared PCH is built -fPIC; compile the tests the same way so gcc accepts it
+        set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE OFF)
+        target_compile_options(${target} PRIVATE -fPIC)
+        target_precompile_headers(${target} REUSE_FROM handexo_pch_simbody)
+    endif()
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+handexo_add_test_suite(core handexo::core)
+foreach(library muscles devices controllers studies)
+    if(TARGET handexo_${library})
+        handexo_add_test_suite(${library} handexo::${library})
+    endif()
+endforeach()
+# the command line, run as a user runs it
+handexo_add_test_suite(apps handexo::core)
+if(TARGET handexo_apps_tests)
+    add_dependencies(handexo_apps_tests handexo)
+endif()

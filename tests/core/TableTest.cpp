@@ -1,0 +1,71 @@
+#include "handexo/core/Table.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "CoreTestUtil.h"
+
+using namespace handexo;
+namespace fs = std::filesystem;
+
+namespace {
+Table sample() {
+    Table t({"time", "mcp_flexion", "ring_force_z"});
+    for (int i = 0; i < 5; ++i) t.appendRow({i * 1e-3, 0.1 * i, -1.0 / (i + 3)});
+    return t;
+}
+fs::path scratch(const std::string& name) {
+    const fs::path dir = fs::temp_directory_path() / "handexo_table_test";
+    fs::create_directories(dir);
+    return dir / name;
+}
+}  // namespace
+
+TEST(Table, CsvAndStoHoldTheSameColumns) {
+    const Table t = sample();
+    writeCsv(t, scratch("t.csv"));
+    writeSto(t, scratch("t.sto"));
+    for (const char* name : {"t.csv", "t.sto"}) {
+        const Table back = readTable(scratch(name));
+        EXPECT_EQ(back.columns(), t.columns()) << name;
+        ASSERT_EQ(back.rowCount(), t.rowCount()) << name;
+        for (std::size_t r = 0; r < t.rowCount(); ++r)
+            for (std::size_t c = 0; c < t.columnCount(); ++c)
+                EXPECT_NEAR(back.at(r, c), t.at(r, c), 1e-14 * std::abs(t.at(r, c)));
+    }
+}
+
+TEST(Table, StoHeaderFollowsOpenSim) {
+    const std::string sto = toSto(sample());
+    EXPECT_EQ(sto.rfind("handexo\nversion=1\nnRows=5\nnColumns=3\ninDegrees=no\nendheader\n"
+                        "time\tmcp_flexion\tring_force_z\n", 0),
+              0u)
+        << sto;
+}
+
+TEST(Table, ReadErrorsNameFileAndLine) {
+    EXPECT_EQ(test::inputErrorOf([] { parseTable("a,b\n1,2\n3\n", "x.csv"); }),
+              "x.csv:3: error: expected 2 values, got 1");
+    EXPECT_EQ(test::inputErrorOf([] { parseTable("a,b\n1,2\n3,oops\n", "x.csv"); }),
+              "x.csv:3: error: column 'b': 'oops' is not a number");
+    EXPECT_EQ(test::inputErrorOf([] { parseTable("name\nversion=1\n", "x.sto"); }),
+              "x.sto:2: error: no 'endheader' line in the .sto header");
+    EXPECT_EQ(test::inputErrorOf([] { readTable("/nonexistent/t.csv"); }),
+              "/nonexistent/t.csv: error: cannot open table file");
+    EXPECT_NE(test::inputErrorOf([] {
+                  parseTable("n\nnRows=3\nendheader\nt\tx\n0\t1\n", "x.sto");
+              }).find("header says nRows=3 but 1 rows follow"),
+              std::string::npos);
+}
+
+TEST(Table, ColumnsByName) {
+    const Table t = sample();
+    EXPECT_EQ(t.find("mcp_flexion"), 1);
+    EXPECT_EQ(t.find("nope"), -1);
+    EXPECT_DOUBLE_EQ(t.column("mcp_flexion")[2], 0.2);
+    EXPECT_THROW(t.column("nope"), std::out_of_range);
+    Table u({"a"});
+    EXPECT_THROW(u.appendRow({1, 2}), std::invalid_argument);
+}
