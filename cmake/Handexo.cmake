@@ -46,8 +46,10 @@ function(handexo_install_package)
     include(CMakePackageConfigHelpers)
     set(cmakedir ${CMAKE_INSTALL_LIBDIR}/cmake/handexo)
     install(EXPORT ${HANDEXO_EXPORT_NAME} NAMESPACE handexo:: DESTINATION ${cmakedir})
+    set(HANDEXO_INSTALL_MODELSDIR ${CMAKE_INSTALL_DATADIR}/handexo/models)
     configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/handexoConfig.cmake.in
-        ${PROJECT_BINARY_DIR}/handexoConfig.cmake INSTALL_DESTINATION ${cmakedir})
+        ${PROJECT_BINARY_DIR}/handexoConfig.cmake INSTALL_DESTINATION ${cmakedir}
+        PATH_VARS HANDEXO_INSTALL_MODELSDIR)
     write_basic_package_version_file(${PROJECT_BINARY_DIR}/handexoConfigVersion.cmake
         COMPATIBILITY SameMinorVersion)
     install(FILES ${PROJECT_BINARY_DIR}/handexoConfig.cmake

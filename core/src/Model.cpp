@@ -56,14 +56,17 @@ void addInBodyOrder(const std::vector<std::unique_ptr<Component>>& components,
                     SystemBuilder& builder, Diagnostics& diagnostics) {
     std::vector<const Component*> pending;
     for (const auto& c : components) pending.push_back(c.get());
+    std::set<std::string> added;
     bool progress = true;
     while (!pending.empty() && progress) {
         progress = false;
         for (auto it = pending.begin(); it != pending.end();) {
             bool ready = true;
             for (const auto& b : (*it)->requiredBodies()) ready = ready && builder.hasBody(b);
+            for (const auto& c : (*it)->requiredComponents()) ready = ready && added.count(c);
             if (ready) {
                 (*it)->addToSystem(builder);
+                added.insert((*it)->name());
                 it = pending.erase(it);
                 progress = true;
             } else {
@@ -76,6 +79,10 @@ void addInBodyOrder(const std::vector<std::unique_ptr<Component>>& components,
             if (!builder.hasBody(b))
                 c->error(diagnostics, "body '" + b +
                                           "' is not connected to ground by a chain of joints");
+        }
+        for (const auto& other : c->requiredComponents()) {
+            if (!added.count(other))
+                c->error(diagnostics, "needs '" + other + "', which could not be built first");
         }
     }
 }
@@ -137,10 +144,11 @@ Model::Model(ModelSpec spec, const Registry& registry) : m_impl(std::make_unique
     SimTK::MultibodySystem& system = m.builder.system();
     system.realizeTopology();
     m.initial = system.getDefaultState();
-    for (const auto& c : m.components) c->initState(*this, m.initial);
     system.realizeModel(m.initial);
     system.realize(m.initial, SimTK::Stage::Position);
     system.project(m.initial, 1e-10);
+    // components see the assembled pose (and may realize the state further themselves)
+    for (const auto& c : m.components) c->initState(*this, m.initial);
     system.realize(m.initial, SimTK::Stage::Velocity);
 }
 

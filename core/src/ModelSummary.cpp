@@ -67,6 +67,7 @@ nlohmann::json summarizeModel(const Model& model) {
     out["forces"] = forces;
     out["markers"] = markers;
     out["settings"] = settings;
+    for (const auto& c : model.components()) c->summarize(model, state, out);
     return out;
 }
 

@@ -67,8 +67,15 @@ const StationInfo& SystemBuilder::station(const std::string& name) const {
     throw std::out_of_range("no station '" + name + "' in the system");
 }
 
-void SystemBuilder::addForce(const std::string& owner, SimTK::ForceIndex index) {
+void SystemBuilder::addForce(const std::string& owner, SimTK::ForceIndex index,
+                             SimTK::Force::Custom::Implementation* implementation) {
     m_forceIndices[owner] = index;
+    if (implementation) m_customForces[owner] = implementation;
+}
+
+SimTK::Force::Custom::Implementation* SystemBuilder::customForce(const std::string& owner) const {
+    const auto it = m_customForces.find(owner);
+    return it == m_customForces.end() ? nullptr : it->second;
 }
 
 void SystemBuilder::addConstraint(const std::string& owner, SimTK::ConstraintIndex index) {

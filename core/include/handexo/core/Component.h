@@ -46,6 +46,8 @@ public:
     virtual void connect(ConnectContext& context) {}
     /// Bodies that must exist in the system before addToSystem (e.g. a joint's parent).
     virtual std::vector<std::string> requiredBodies() const { return {}; }
+    /// Components whose addToSystem must run before this one's (e.g. a controller's motor).
+    virtual std::vector<std::string> requiredComponents() const { return {}; }
     /// Bodies that addToSystem creates (e.g. a joint's child).
     virtual std::vector<std::string> providedBodies() const { return {}; }
     /// Adds this component's Simbody elements. Called once, in an order that honours
@@ -56,6 +58,9 @@ public:
     /// Adds this component's inspection data at `state` (realized to Velocity) to `out`.
     virtual void describe(const Model& model, const SimTK::State& state,
                           nlohmann::json& out) const {}
+    /// Adds model-level keys to the whole summary (e.g. a device's independent DOFs).
+    virtual void summarize(const Model& model, const SimTK::State& state,
+                           nlohmann::json& summary) const {}
 
     /// Reports a problem attributed to this component at its file:line.
     void error(Diagnostics& diagnostics, const std::string& message) const;
@@ -79,6 +84,7 @@ public:
     ConnectContext(const std::vector<const Component*>& components, Diagnostics& diagnostics);
 
     Diagnostics& diagnostics() { return m_diagnostics; }
+    const std::vector<const Component*>& components() const { return m_components; }
     /// The component called `name`, or nullptr.
     const Component* find(const std::string& name) const;
 

@@ -63,8 +63,12 @@ public:
     const StationInfo& station(const std::string& name) const;
     const std::vector<StationInfo>& stations() const { return m_stations; }
 
-    /// Simbody elements a component added, under the component's name.
-    void addForce(const std::string& owner, SimTK::ForceIndex index);
+    /// Simbody elements a component added, under the component's name. For a Force::Custom, pass
+    /// its implementation too: Simbody hides it, and devices reach their own element through it.
+    void addForce(const std::string& owner, SimTK::ForceIndex index,
+                  SimTK::Force::Custom::Implementation* implementation = nullptr);
+    /// The Force::Custom implementation `owner` added (nullptr if none).
+    SimTK::Force::Custom::Implementation* customForce(const std::string& owner) const;
     void addConstraint(const std::string& owner, SimTK::ConstraintIndex index);
     SimTK::ForceIndex forceIndex(const std::string& owner) const;
     std::vector<SimTK::ConstraintIndex> constraintsOf(const std::string& owner) const;
@@ -80,6 +84,7 @@ private:
     std::vector<CoordinateInfo> m_coordinates;
     std::vector<StationInfo> m_stations;
     std::map<std::string, SimTK::ForceIndex> m_forceIndices;
+    std::map<std::string, SimTK::Force::Custom::Implementation*> m_customForces;
     std::map<std::string, std::vector<SimTK::ConstraintIndex>> m_constraints;
 };
 

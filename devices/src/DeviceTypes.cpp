@@ -1,0 +1,20 @@
+#include "handexo/devices/DeviceTypes.h"
+
+#include "handexo/core/Registry.h"
+#include "handexo/devices/GearTrain.h"
+#include "handexo/devices/LoadCell.h"
+#include "handexo/devices/Motor.h"
+#include "handexo/devices/RingBushing.h"
+
+namespace handexo {
+
+void registerDeviceTypes(Registry& r) {
+    r.add<GearTrainSpec, GearTrain>("meshing gears coupled by coordinate constraints",
+                                    GearTrain::attributes());
+    r.add<MotorSpec, Motor>("servo torque with limit, damping and friction", Motor::attributes());
+    r.add<RingBushingSpec, RingBushing>("tri-directional spring-damper between ring and finger",
+                                        RingBushing::attributes());
+    r.add<LoadCellSpec, LoadCell>("tri-axial force sensor on a ring", LoadCell::attributes());
+}
+
+}  // namespace handexo

@@ -1,0 +1,137 @@
+#include "handexo/devices/Motor.h"
+
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "handexo/core/Model.h"
+#include "handexo/core/PinJoint.h"
+#include "handexo/core/StateVariables.h"
+#include "handexo/core/SystemBuilder.h"
+#include "handexo/devices/MotorCommand.h"
+
+namespace handexo {
+
+using SimTK::DiscreteVariableIndex;
+using SimTK::Force;
+using SimTK::GeneralForceSubsystem;
+using SimTK::MobilizedBody;
+using SimTK::MobilizedBodyIndex;
+using SimTK::Real;
+using SimTK::SimbodyMatterSubsystem;
+using SimTK::SpatialVec;
+using SimTK::Stage;
+using SimTK::State;
+using SimTK::Vector;
+using SimTK::Vector_;
+
+class MotorImpl : public Force::Custom::Implementation {
+public:
+    MotorImpl(const GeneralForceSubsystem& forces, const CoordinateInfo& coordinate,
+              const MotorSpec& spec)
+        : m_forces(forces), m_body(coordinate.body), m_q(coordinate.qInMobilizer),
+          m_matter(forces.getMultibodySystem().getMatterSubsystem()), m_spec(spec) {}
+
+    void attach(const MotorCommand* command) { m_command = command; }
+
+    void realizeTopology(State& state) const override {
+        m_dampingIndex = allocateDiscrete(m_forces, state, Stage::Instance, m_spec.damping);
+        m_frictionIndex =
+            allocateDiscrete(m_forces, state, Stage::Instance, m_spec.coulomb_friction);
+    }
+
+    MotorTorques calcTorques(const State& state) const {
+        const MobilizedBody& gear = m_matter.getMobilizedBody(m_body);
+        MotorTorques t;
+        t.angle = gear.getOneQ(state, m_q);
+        t.speed = gear.getOneU(state, m_q);
+        t.commanded = m_command ? m_command->calcCommandedTorque(state) : 0.0;
+        t.applied = SimTK::clamp(-m_spec.torque_limit, t.commanded, m_spec.torque_limit);
+        t.damping = -getDiscrete<double>(m_forces, state, m_dampingIndex) * t.speed;
+        t.friction = -getDiscrete<double>(m_forces, state, m_frictionIndex) *
+                     std::tanh(t.speed / m_spec.friction_transition_speed);
+        t.total = t.applied + t.damping + t.friction;
+        return t;
+    }
+
+    void calcForce(const State& state, Vector_<SpatialVec>&, Vector_<SimTK::Vec3>&,
+                   Vector& mobilityForces) const override {
+        m_matter.getMobilizedBody(m_body).applyOneMobilityForce(state, m_q, calcTorques(state).total,
+                                                                mobilityForces);
+    }
+    Real calcPotentialEnergy(const State&) const override { return 0; }
+    bool dependsOnlyOnPositions() const override { return false; }
+
+    void setDamping(State& state, double b) const {
+        updDiscrete<double>(m_forces, state, m_dampingIndex) = b;
+    }
+    void setFriction(State& state, double f) const {
+        updDiscrete<double>(m_forces, state, m_frictionIndex) = f;
+    }
+
+private:
+    const GeneralForceSubsystem& m_forces;
+    MobilizedBodyIndex m_body;
+    int m_q;
+    const SimbodyMatterSubsystem& m_matter;
+    MotorSpec m_spec;
+    const MotorCommand* m_command = nullptr;
+    mutable DiscreteVariableIndex m_dampingIndex, m_frictionIndex;
+};
+
+std::shared_ptr<const AttributeTable> Motor::attributes() {
+    auto t = AttributeTable::forRecord<MotorSpec>();
+    t->text("coordinate", &MotorSpec::coordinate).required().doc("the motor gear's coordinate");
+    t->real("torque_limit", &MotorSpec::torque_limit).unit("N*m").bounds(Bounds::positive())
+        .doc("symmetric limit of the commanded torque (XM430-W350 stall torque at 12 V)");
+    t->real("damping", &MotorSpec::damping).unit("N*m*s/rad").bounds(Bounds::nonNegative())
+        .doc("viscous damping felt when back-driven");
+    t->real("coulomb_friction", &MotorSpec::coulomb_friction).unit("N*m")
+        .bounds(Bounds::nonNegative()).doc("smooth Coulomb friction torque");
+    t->real("friction_transition_speed", &MotorSpec::friction_transition_speed).unit("rad/s")
+        .bounds(Bounds::positive()).doc("speed over which the friction reaches 76% of its value");
+    return t;
+}
+
+void Motor::connect(ConnectContext& context) {
+    m_joint.clear();
+    for (const Component* c : context.components()) {
+        if (auto pin = dynamic_cast<const PinJoint*>(c))
+            if (pin->coordinateName() == spec().coordinate) m_joint = c->name();
+    }
+    if (m_joint.empty())
+        error(context.diagnostics(),
+              "coordinate '" + spec().coordinate + "' is not the coordinate of a PinJoint");
+}
+
+void Motor::addToSystem(SystemBuilder& builder) const {
+    auto* impl = new MotorImpl(builder.forces(), builder.coordinate(spec().coordinate), spec());
+    Force::Custom force(builder.forces(), impl);  // Simbody owns impl
+    builder.addForce(name(), force.getForceIndex(), impl);
+}
+
+void Motor::attachCommand(SystemBuilder& builder, const std::string& motor,
+                          const MotorCommand* command) {
+    auto* impl = dynamic_cast<MotorImpl*>(builder.customForce(motor));
+    if (!impl) throw std::logic_error("'" + motor + "' is not a Motor");
+    impl->attach(command);
+}
+
+Motor::Handle Motor::bind(const Model& model) const {
+    return Handle(&dynamic_cast<const MotorImpl&>(*model.built().customForce(name())));
+}
+
+MotorTorques Motor::Handle::calcTorques(const State& state) const { return m_impl->calcTorques(state); }
+void Motor::Handle::setDamping(State& state, double b) const { m_impl->setDamping(state, b); }
+void Motor::Handle::setCoulombFriction(State& state, double f) const { m_impl->setFriction(state, f); }
+
+void Motor::describe(const Model& model, const State& state, nlohmann::json& out) const {
+    const MotorTorques t = bind(model).calcTorques(state);
+    out["coordinate"] = spec().coordinate;
+    out["torque_limit"] = spec().torque_limit;
+    out["damping"] = spec().damping;
+    out["coulomb_friction"] = spec().coulomb_friction;
+    out["torque"] = t.total;
+}
+
+}  // namespace handexo

@@ -1,0 +1,87 @@
+#include "handexo/devices/RingBushing.h"
+
+#include <nlohmann/json.hpp>
+
+#include "RingBushingImpl.h"
+#include "handexo/core/Model.h"
+#include "handexo/core/SystemBuilder.h"
+
+namespace handexo {
+
+std::shared_ptr<const AttributeTable> RingBushing::attributes() {
+    using S = RingBushingSpec;
+    auto t = AttributeTable::forRecord<S>();
+    t->reference("ring_body", &S::ring_body).required().refersTo("Body")
+        .doc("exoskeleton part that carries the ring");
+    t->vec3("ring_location", &S::ring_location).unit("m")
+        .doc("ring centre in the ring body's frame");
+    t->angles3("ring_orientation", &S::ring_orientation)
+        .doc("ring frame in the ring body (x: soft, along the finger; y, z: lateral)");
+    t->reference("finger_body", &S::finger_body).required().refersTo("Body")
+        .doc("phalanx inside the ring (its station is placed at the ring centre at assembly)");
+    t->vec3("stiffness", &S::stiffness).unit("N/m").doc("kx ky kz along the ring frame's axes");
+    t->vec3("damping", &S::damping).unit("N*s/m").doc("cx cy cz along the ring frame's axes");
+    return t;
+}
+
+void RingBushing::connect(ConnectContext& context) {
+    context.requireBody(*this, "ring_body", spec().ring_body);
+    context.requireBody(*this, "finger_body", spec().finger_body);
+    for (int i = 0; i < 3; ++i) {
+        if (spec().stiffness[i] < 0 || spec().damping[i] < 0)
+            error(context.diagnostics(), "stiffness and damping must be >= 0 on every axis");
+    }
+    if (spec().ring_body == spec().finger_body)
+        error(context.diagnostics(), "ring_body and finger_body are the same body");
+}
+
+void RingBushing::addToSystem(SystemBuilder& builder) const {
+    const auto& s = spec();
+    const SimTK::Transform X_RF(bodyFixedXYZ(s.ring_orientation), toSimTK(s.ring_location));
+    auto* impl = new RingBushingImpl(builder.forces(), builder.body(s.ring_body), X_RF,
+                                     builder.body(s.finger_body), toSimTK(s.stiffness),
+                                     toSimTK(s.damping));
+    SimTK::Force::Custom force(builder.forces(), impl);  // Simbody owns impl
+    builder.addForce(name(), force.getForceIndex(), impl);
+}
+
+namespace {
+const RingBushingImpl& implOf(const Model& model, const std::string& name) {
+    return dynamic_cast<const RingBushingImpl&>(*model.built().customForce(name));
+}
+}  // namespace
+
+void RingBushing::initState(const Model& model, SimTK::State& state) const {
+    model.system().realize(state, SimTK::Stage::Position);
+    implOf(model, name()).placeFingerStation(state);
+}
+
+RingBushing::Handle RingBushing::bind(const Model& model) const {
+    return Handle(&implOf(model, name()));
+}
+
+RingBushingOutputs RingBushing::Handle::calcOutputs(const SimTK::State& state) const {
+    return m_impl->calcOutputs(state);
+}
+
+void RingBushing::Handle::setStiffness(SimTK::State& state, const Vec3& k) const {
+    m_impl->setStiffness(state, toSimTK(k));
+}
+
+void RingBushing::Handle::setDamping(SimTK::State& state, const Vec3& c) const {
+    m_impl->setDamping(state, toSimTK(c));
+}
+
+void RingBushing::describe(const Model& model, const SimTK::State& state,
+                           nlohmann::json& out) const {
+    const RingBushingImpl& impl = implOf(model, name());
+    const RingBushingOutputs o = impl.calcOutputs(state);
+    const SimTK::Vec3 station = impl.getFingerStation(state);
+    out["stiffness"] = spec().stiffness;
+    out["damping"] = spec().damping;
+    out["finger_station"] = {station[0], station[1], station[2]};
+    out["deflection"] = o.deflection;
+    out["force_in_ring"] = o.forceInRing;
+}
+
+}  // namespace handexo

@@ -1,0 +1,111 @@
+#include "RingBushingImpl.h"
+
+namespace handexo {
+
+using SimTK::GeneralForceSubsystem;
+using SimTK::MobilizedBody;
+using SimTK::Real;
+using SimTK::SpatialVec;
+using SimTK::Stage;
+using SimTK::State;
+using SimTK::Transform;
+using SimTK::Vector;
+using SimTK::Vector_;
+
+RingBushingImpl::RingBushingImpl(const GeneralForceSubsystem& forces, const MobilizedBody& ring,
+                                 const Transform& X_RF, const MobilizedBody& finger,
+                                 const SimTK::Vec3& stiffness, const SimTK::Vec3& damping)
+    : m_forces(forces),
+      m_ring(ring.getMobilizedBodyIndex()),
+      m_finger(finger.getMobilizedBodyIndex()),
+      m_matter(ring.getMatterSubsystem()),
+      m_X_RF(X_RF),
+      m_defaultStiffness(stiffness),
+      m_defaultDamping(damping) {}
+
+void RingBushingImpl::realizeTopology(State& state) const {
+    m_stiffnessIndex = allocateDiscrete(m_forces, state, Stage::Instance, m_defaultStiffness);
+    m_dampingIndex = allocateDiscrete(m_forces, state, Stage::Instance, m_defaultDamping);
+    m_stationIndex = allocateDiscrete(m_forces, state, Stage::Instance, SimTK::Vec3(0));
+    m_energyIndex = m_forces.allocateZ(state, Vector(1, 0.0));
+}
+
+RingBushingImpl::Kinematics RingBushingImpl::calcKinematics(const State& state) const {
+    const MobilizedBody& ring = m_matter.getMobilizedBody(m_ring);
+    const MobilizedBody& finger = m_matter.getMobilizedBody(m_finger);
+    Kinematics k;
+    const Transform& X_GR = ring.getBodyTransform(state);
+    k.X_GF = X_GR * m_X_RF;
+    k.p_PS = getFingerStation(state);
+    const SimTK::Vec3 p_GS = finger.findStationLocationInGround(state, k.p_PS);
+    const SimTK::Vec3 r_G = p_GS - k.X_GF.p();
+    k.d = ~k.X_GF.R() * r_G;
+    k.p_RS = ~X_GR * p_GS;
+    // rate of the deflection seen from the ring: relative velocity minus the ring's rotation
+    const SimTK::Vec3 v_GS = finger.findStationVelocityInGround(state, k.p_PS);
+    const SimTK::Vec3 v_GFo = ring.findStationVelocityInGround(state, m_X_RF.p());
+    const SimTK::Vec3& w_GR = ring.getBodyAngularVelocity(state);
+    k.dDot = ~k.X_GF.R() * (v_GS - v_GFo - w_GR % r_G);
+    return k;
+}
+
+void RingBushingImpl::calcForce(const State& state, Vector_<SpatialVec>& bodyForces,
+                                Vector_<SimTK::Vec3>&, Vector&) const {
+    const Kinematics k = calcKinematics(state);
+    const SimTK::Vec3& K = getDiscrete<SimTK::Vec3>(m_forces, state, m_stiffnessIndex);
+    const SimTK::Vec3& C = getDiscrete<SimTK::Vec3>(m_forces, state, m_dampingIndex);
+    // eq. 2, force of the finger on the ring
+    const SimTK::Vec3 f_F = K.elementwiseMultiply(k.d) + C.elementwiseMultiply(k.dDot);
+    const SimTK::Vec3 f_G = k.X_GF.R() * f_F;
+    m_matter.getMobilizedBody(m_ring).applyForceToBodyPoint(state, k.p_RS, f_G, bodyForces);
+    m_matter.getMobilizedBody(m_finger).applyForceToBodyPoint(state, k.p_PS, -f_G, bodyForces);
+}
+
+Real RingBushingImpl::calcPotentialEnergy(const State& state) const {
+    const Kinematics k = calcKinematics(state);
+    const SimTK::Vec3& K = getDiscrete<SimTK::Vec3>(m_forces, state, m_stiffnessIndex);
+    return 0.5 * ~k.d * K.elementwiseMultiply(k.d);
+}
+
+void RingBushingImpl::realizeAcceleration(const State& state) const {
+    const Kinematics k = calcKinematics(state);
+    const SimTK::Vec3& C = getDiscrete<SimTK::Vec3>(m_forces, state, m_dampingIndex);
+    m_forces.updZDot(state)[m_energyIndex] = ~k.dDot * C.elementwiseMultiply(k.dDot);
+}
+
+void RingBushingImpl::placeFingerStation(State& state) const {
+    const MobilizedBody& ring = m_matter.getMobilizedBody(m_ring);
+    const MobilizedBody& finger = m_matter.getMobilizedBody(m_finger);
+    const SimTK::Vec3 p_GFo = ring.findStationLocationInGround(state, m_X_RF.p());
+    updDiscrete<SimTK::Vec3>(m_forces, state, m_stationIndex) = finger.findStationAtGroundPoint(state, p_GFo);
+}
+
+RingBushingOutputs RingBushingImpl::calcOutputs(const State& state) const {
+    const Kinematics k = calcKinematics(state);
+    const SimTK::Vec3& K = getDiscrete<SimTK::Vec3>(m_forces, state, m_stiffnessIndex);
+    const SimTK::Vec3& C = getDiscrete<SimTK::Vec3>(m_forces, state, m_dampingIndex);
+    const SimTK::Vec3 f_F = K.elementwiseMultiply(k.d) + C.elementwiseMultiply(k.dDot);
+    RingBushingOutputs out;
+    out.deflection = fromSimTK(k.d);
+    out.deflectionRate = fromSimTK(k.dDot);
+    out.forceInRing = fromSimTK(f_F);
+    out.forceInGround = fromSimTK(k.X_GF.R() * f_F);
+    out.potentialEnergy = 0.5 * ~k.d * K.elementwiseMultiply(k.d);
+    out.power = ~k.dDot * C.elementwiseMultiply(k.dDot);
+    out.dissipatedEnergy = m_forces.getZ(state)[m_energyIndex];
+    return out;
+}
+
+void RingBushingImpl::setStiffness(State& state, const SimTK::Vec3& k) const {
+    updDiscrete<SimTK::Vec3>(m_forces, state, m_stiffnessIndex) = k;
+}
+
+void RingBushingImpl::setDamping(State& state, const SimTK::Vec3& c) const {
+    updDiscrete<SimTK::Vec3>(m_forces, state, m_dampingIndex) = c;
+}
+
+SimTK::Vec3 RingBushingImpl::getFingerStation(const State& state) const {
+    return getDiscrete<SimTK::Vec3>(m_forces, state, m_stationIndex);
+}
+
+}  // namespace handexo

@@ -1,0 +1,49 @@
+#pragma once
+// The Simbody force element behind RingBushing (see RingBushing.h for the theory).
+
+#include "handexo/core/StateVariables.h"
+#include "handexo/devices/RingBushing.h"
+
+namespace handexo {
+
+class RingBushingImpl : public SimTK::Force::Custom::Implementation {
+public:
+    RingBushingImpl(const SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& ring,
+                    const SimTK::Transform& X_RF, const SimTK::MobilizedBody& finger,
+                    const SimTK::Vec3& stiffness, const SimTK::Vec3& damping);
+
+    void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                   SimTK::Vector_<SimTK::Vec3>& particleForces,
+                   SimTK::Vector& mobilityForces) const override;
+    SimTK::Real calcPotentialEnergy(const SimTK::State& state) const override;
+    void realizeTopology(SimTK::State& state) const override;
+    void realizeAcceleration(const SimTK::State& state) const override;
+
+    /// Places the finger station at the ring frame's origin at the state's pose (realized to
+    /// Position), so the bushing is undeflected there.
+    void placeFingerStation(SimTK::State& state) const;
+    RingBushingOutputs calcOutputs(const SimTK::State& state) const;
+    void setStiffness(SimTK::State& state, const SimTK::Vec3& k) const;
+    void setDamping(SimTK::State& state, const SimTK::Vec3& c) const;
+    SimTK::Vec3 getFingerStation(const SimTK::State& state) const;
+
+private:
+    struct Kinematics {
+        SimTK::Transform X_GF;
+        SimTK::Vec3 p_PS;   // finger station in P
+        SimTK::Vec3 p_RS;   // point of R coincident with S, in R
+        SimTK::Vec3 d, dDot;  // in F
+    };
+    Kinematics calcKinematics(const SimTK::State& state) const;
+
+    const SimTK::GeneralForceSubsystem& m_forces;
+    SimTK::MobilizedBodyIndex m_ring, m_finger;
+    const SimTK::SimbodyMatterSubsystem& m_matter;
+    SimTK::Transform m_X_RF;
+    SimTK::Vec3 m_defaultStiffness, m_defaultDamping;
+    // topology resources, allocated once in realizeTopology (Simbody's own pattern)
+    mutable SimTK::DiscreteVariableIndex m_stiffnessIndex, m_dampingIndex, m_stationIndex;
+    mutable SimTK::ZIndex m_energyIndex;
+};
+
+}  // namespace handexo

@@ -1,0 +1,85 @@
+#include "handexo/devices/GearTrain.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "DeviceTestUtil.h"
+#include "handexo/core/ModelSummary.h"
+#include "handexo/core/SystemBuilder.h"
+
+using namespace handexo;
+
+TEST(GearTrain, LeavesOneIndependentDegreeOfFreedom) {
+    const auto r = test::deviceRegistry();
+    Model m(readModelString(test::threeGears(), r), r);
+    const auto summary = summarizeModel(m);
+    EXPECT_EQ(summary["mobilities"], 3);
+    EXPECT_EQ(summary["independent_dofs"], 1);
+    EXPECT_EQ(summary["independent_dofs_exoskeleton"], 1);
+    EXPECT_EQ(summary["constraint_equations"], 2);
+}
+
+TEST(GearTrain, CouplingHoldsExactlyOverAForwardSimulation) {
+    const auto r = test::deviceRegistry();
+    Model m(readModelString(test::threeGears(), r), r);
+    const SystemBuilder& built = m.built();
+    SimTK::State s = m.initialState();
+    const SimTK::QIndex q0 = built.qIndex(s, "motor_angle"), q1 = built.qIndex(s, "index_angle"),
+                        q2 = built.qIndex(s, "thumb_angle");
+    // start the train moving: motor +1 rad/s, projected onto the constraints
+    s.updU()[built.uIndex(s, "motor_angle")] = 1.0;
+    s.updU()[built.uIndex(s, "index_angle")] = -1.0;
+    s.updU()[built.uIndex(s, "thumb_angle")] = 1.0;
+    m.system().realize(s, SimTK::Stage::Velocity);
+    SimTK::RungeKuttaMersonIntegrator integrator(m.system());
+    integrator.setAccuracy(1e-10);
+    integrator.setConstraintTolerance(1e-12);
+    SimTK::TimeStepper stepper(m.system(), integrator);
+    stepper.initialize(s);
+    const double energy0 = m.system().calcEnergy(integrator.getState());
+    double maxError = 0, maxAngle = 0;
+    for (int k = 1; k <= 100; ++k) {
+        stepper.stepTo(0.01 * k);
+        const SimTK::State& x = integrator.getState();
+        const double t = x.getQ()[q0];
+        // motor +t, index part -t, thumb part +t
+        maxError = std::max({maxError, std::abs(x.getQ()[q1] + t), std::abs(x.getQ()[q2] - t)});
+        maxAngle = std::max(maxAngle, std::abs(t));
+    }
+    EXPECT_LT(maxError, 1e-9);
+    EXPECT_GT(maxAngle, 0.1) << "the gears should have turned";
+    // no dissipation: the coupled train conserves energy
+    EXPECT_NEAR(m.system().calcEnergy(integrator.getState()), energy0, 1e-8 * std::abs(energy0) + 1e-12);
+}
+
+TEST(GearTrain, ReportsUnknownCoordinatesAtTheMeshLine) {
+    const auto r = test::deviceRegistry();
+    const std::string xml = test::modelXml(
+        "<Body name=\"a\" mass=\"1\" inertia=\"1 1 1 0 0 0\"/>\n"
+        "<PinJoint name=\"pa\" parent=\"ground\" child=\"a\" coordinate=\"qa\"/>\n"
+        "<GearTrain name=\"gears\">\n"
+        "  <Mesh driver=\"qa\" driven=\"qb\"/>\n"
+        "  <Mesh driver=\"qa\" driven=\"qa\" ratio=\"0\"/>\n"
+        "</GearTrain>");
+    const std::string message =
+        test::inputErrorOf([&] { Model m(readModelString(xml, r, "g.xml"), r); });
+    EXPECT_NE(message.find("g.xml:6: error: GearTrain 'gears': Mesh ratio must be non-zero"),
+              std::string::npos)
+        << message;
+    EXPECT_NE(message.find("g.xml:6: error: GearTrain 'gears': Mesh couples 'qa' to itself"),
+              std::string::npos)
+        << message;
+}
+
+TEST(GearTrain, ReportsCoordinatesNoJointHas) {
+    const auto r = test::deviceRegistry();
+    const std::string xml = test::modelXml(
+        "<Body name=\"a\" mass=\"1\" inertia=\"1 1 1 0 0 0\"/>\n"
+        "<PinJoint name=\"pa\" parent=\"ground\" child=\"a\" coordinate=\"qa\"/>\n"
+        "<GearTrain name=\"gears\">\n"
+        "  <Mesh driver=\"qa\" driven=\"qb\"/>\n"
+        "</GearTrain>");
+    EXPECT_EQ(test::inputErrorOf([&] { Model m(readModelString(xml, r, "g.xml"), r); }),
+              "g.xml:5: error: GearTrain 'gears': Mesh names coordinate 'qb', which no joint of "
+              "the model has");
+}

@@ -1,0 +1,109 @@
+#include "handexo/devices/Motor.h"
+
+#include <gtest/gtest.h>
+
+#include "DeviceTestUtil.h"
+#include "handexo/core/SystemBuilder.h"
+#include "handexo/devices/MotorCommand.h"
+
+using namespace handexo;
+
+namespace {
+
+// a test command source: a constant torque, attached to its motor as a controller would be
+struct ConstantCommandSpec : SpecOf<ConstantCommandSpec> {
+    static constexpr const char* kTypeName = "ConstantCommand";
+    std::string motor;
+    double torque = 0;
+};
+
+class ConstantCommand : public ComponentOf<ConstantCommandSpec>, public MotorCommand {
+public:
+    using ComponentOf::ComponentOf;
+    ComponentKind kind() const override { return ComponentKind::Force; }
+    std::vector<std::string> requiredComponents() const override { return {spec().motor}; }
+    void addToSystem(SystemBuilder& builder) const override {
+        Motor::attachCommand(builder, spec().motor, this);
+    }
+    double calcCommandedTorque(const SimTK::State&) const override { return spec().torque; }
+};
+
+Registry registry() {
+    Registry r = test::deviceRegistry();
+    auto t = AttributeTable::forRecord<ConstantCommandSpec>();
+    t->text("motor", &ConstantCommandSpec::motor);
+    t->real("torque", &ConstantCommandSpec::torque);
+    r.add<ConstantCommandSpec, ConstantCommand>("test command", t);
+    return r;
+}
+
+// one gear of inertia 1e-4 kg m^2 about its pin, driven by the motor
+std::string gear(const std::string& motor, const std::string& command = "") {
+    return test::modelXml(
+        "<Body name=\"gear\" mass=\"0.01\" inertia=\"1e-4 1e-4 1e-4 0 0 0\"/>\n"
+        "<PinJoint name=\"pin\" parent=\"ground\" child=\"gear\" coordinate=\"motor_angle\"/>\n" +
+        command + "\n<Motor name=\"motor\" coordinate=\"motor_angle\" " + motor + "/>");
+}
+
+}  // namespace
+
+TEST(Motor, TorqueLawHasEachTermAlone) {
+    const auto r = registry();
+    Model m(readModelString(gear("damping=\"0.2\" coulomb_friction=\"0.05\" "
+                                 "friction_transition_speed=\"0.1\" torque_limit=\"4.1\"",
+                                 "<ConstantCommand name=\"c\" motor=\"motor\" torque=\"9\"/>"),
+                            r),
+            r);
+    const auto motor = m.findComponentAs<Motor>("motor")->bind(m);
+    SimTK::State s = m.initialState();
+    s.updU()[0] = 0.3;
+    m.system().realize(s, SimTK::Stage::Velocity);
+    const MotorTorques t = motor.calcTorques(s);
+    EXPECT_DOUBLE_EQ(t.commanded, 9);
+    EXPECT_DOUBLE_EQ(t.applied, 4.1);  // saturated
+    EXPECT_DOUBLE_EQ(t.damping, -0.2 * 0.3);
+    EXPECT_DOUBLE_EQ(t.friction, -0.05 * std::tanh(0.3 / 0.1));
+    EXPECT_DOUBLE_EQ(t.total, t.applied + t.damping + t.friction);
+    // the gear's acceleration is the total torque over its inertia
+    m.system().realize(s, SimTK::Stage::Acceleration);
+    EXPECT_NEAR(s.getUDot()[0], t.total / 1e-4, 1e-9);
+}
+
+TEST(Motor, ViscousDecayFollowsItsClosedForm) {
+    const auto r = registry();
+    Model m(readModelString(gear("damping=\"2e-4\""), r), r);
+    SimTK::State s = m.initialState();
+    s.updU()[0] = 1.0;
+    SimTK::RungeKuttaMersonIntegrator integrator(m.system());
+    integrator.setAccuracy(1e-10);
+    SimTK::TimeStepper stepper(m.system(), integrator);
+    stepper.initialize(s);
+    stepper.stepTo(1.0);
+    // I w' = -b w: w = w0 exp(-b t / I), angle = (I / b) w0 (1 - exp(-b t / I))
+    const double rate = 2e-4 / 1e-4;
+    EXPECT_NEAR(integrator.getState().getU()[0], std::exp(-rate), 1e-8);
+    EXPECT_NEAR(integrator.getState().getQ()[0], (1 - std::exp(-rate)) / rate, 1e-8);
+}
+
+TEST(Motor, DampingIsAStateParameter) {
+    const auto r = registry();
+    Model m(readModelString(gear("damping=\"0.1\""), r), r);
+    const auto motor = m.findComponentAs<Motor>("motor")->bind(m);
+    SimTK::State s = m.initialState();
+    motor.setDamping(s, 0.5);
+    s.updU()[0] = 2;
+    m.system().realize(s, SimTK::Stage::Velocity);
+    EXPECT_DOUBLE_EQ(motor.calcTorques(s).damping, -1.0);
+    EXPECT_DOUBLE_EQ(motor.calcTorques(s).commanded, 0.0);  // nothing attached
+}
+
+TEST(Motor, CoordinateMustBeAPin) {
+    const auto r = registry();
+    const std::string xml = test::modelXml(
+        "<Body name=\"gear\" mass=\"0.01\" inertia=\"1e-4 1e-4 1e-4 0 0 0\"/>\n"
+        "<PinJoint name=\"pin\" parent=\"ground\" child=\"gear\" coordinate=\"q\"/>\n"
+        "<Motor name=\"motor\" coordinate=\"motor_angle\"/>");
+    EXPECT_EQ(test::inputErrorOf([&] { Model m(readModelString(xml, r, "m.xml"), r); }),
+              "m.xml:4: error: Motor 'motor': coordinate 'motor_angle' is not the coordinate of "
+              "a PinJoint");
+}

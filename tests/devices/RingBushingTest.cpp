@@ -1,0 +1,130 @@
+#include "handexo/devices/RingBushing.h"
+
+#include <gtest/gtest.h>
+
+#include "DeviceTestUtil.h"
+#include "handexo/core/StateVariables.h"
+#include "handexo/core/SystemBuilder.h"
+
+using namespace handexo;
+
+namespace {
+// a welded ring body and a finger on a pin about z through the origin; the ring's centre sits
+// 3 cm along x, its frame turned 30 deg about z (x along the finger, which points 30 deg up)
+const char* kRingOnPin =
+    "<Body name=\"ring\" mass=\"0.03\" inertia=\"1e-5 1e-5 1e-5 0 0 0\"/>\n"
+    "<WeldJoint name=\"w\" parent=\"ground\" child=\"ring\"/>\n"
+    "<Body name=\"finger\" mass=\"0.0155\" center_of_mass=\"0.02 0 0\" "
+    "inertia=\"6.5e-7 2.9e-6 2.8e-6 0 0 0\"/>\n"
+    "<PinJoint name=\"mcp\" parent=\"ground\" child=\"finger\" axis=\"0 0 1\"/>\n"
+    "<RingBushing name=\"bushing\" ring_body=\"ring\" finger_body=\"finger\" "
+    "ring_location=\"0.03 0 0\" ring_orientation_deg=\"0 0 30\"/>";
+}  // namespace
+
+TEST(RingBushing, StartsUndeflectedAtTheAssembly) {
+    const auto r = test::deviceRegistry();
+    Model m(readModelString(test::modelXml(kRingOnPin), r), r);
+    const auto out = m.findComponentAs<RingBushing>("bushing")->bind(m).calcOutputs(m.initialState());
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_NEAR(out.deflection[i], 0, 1e-16);
+        EXPECT_NEAR(out.forceInRing[i], 0, 1e-12);
+    }
+}
+
+TEST(RingBushing, ForceIsTheClosedFormOfEquationTwo) {
+    const auto r = test::deviceRegistry();
+    Model m(readModelString(test::modelXml(kRingOnPin), r), r);
+    const auto handle = m.findComponentAs<RingBushing>("bushing")->bind(m);
+    SimTK::State s = m.initialState();
+    const double q = 0.1, w = 2.0;
+    s.updQ()[0] = q;
+    s.updU()[0] = w;
+    m.system().realize(s, SimTK::Stage::Velocity);
+    const auto out = handle.calcOutputs(s);
+    // the finger point starts at p0 = (0.03, 0, 0) and turns by q about z
+    const SimTK::Vec3 p0(0.03, 0, 0), p(0.03 * std::cos(q), 0.03 * std::sin(q), 0);
+    const SimTK::Vec3 v = SimTK::Vec3(0, 0, w) % p;
+    const SimTK::Rotation R_GF(30 * M_PI / 180, SimTK::ZAxis);
+    const SimTK::Vec3 d = ~R_GF * (p - p0), dDot = ~R_GF * v;
+    const SimTK::Vec3 K(500, 10000, 10000), C(80, 200, 200);
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_NEAR(out.deflection[i], d[i], 1e-15);
+        EXPECT_NEAR(out.deflectionRate[i], dDot[i], 1e-14);
+        EXPECT_NEAR(out.forceInRing[i], K[i] * d[i] + C[i] * dDot[i], 1e-10);
+    }
+    // ground components are the ring-frame force turned back
+    const SimTK::Vec3 fG = R_GF * SimTK::Vec3(out.forceInRing[0], out.forceInRing[1], out.forceInRing[2]);
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(out.forceInGround[i], fG[i], 1e-12);
+    EXPECT_NEAR(out.potentialEnergy, 0.5 * (K[0] * d[0] * d[0] + K[1] * d[1] * d[1]), 1e-15);
+    EXPECT_NEAR(out.power, C[0] * dDot[0] * dDot[0] + C[1] * dDot[1] * dDot[1], 1e-12);
+    // the finger feels -f at its station: the pin's generalized force is -(r x f) . z
+    m.system().realize(s, SimTK::Stage::Dynamics);
+    const SimTK::Vector_<SimTK::SpatialVec>& bodyForces =
+        m.system().getRigidBodyForces(s, SimTK::Stage::Dynamics);
+    SimTK::Vector mobility;
+    m.matter().multiplyBySystemJacobianTranspose(s, bodyForces, mobility);
+    EXPECT_NEAR(mobility[0], -(p % fG)[2], 1e-12);
+}
+
+TEST(RingBushing, EnergyIsConservedWithTheDissipationCounted) {
+    const auto r = test::deviceRegistry();
+    // both bodies free on pins, under gravity, so the bushing stores, dissipates and moves both
+    const std::string xml = test::modelXml(
+        "<Gravity name=\"g\" acceleration=\"0 -9.81 0\"/>\n"
+        "<Body name=\"ring\" mass=\"0.03\" center_of_mass=\"0.02 0 0\" "
+        "inertia=\"6e-6 5.6e-5 5.6e-5 0 0 0\"/>\n"
+        "<PinJoint name=\"gear\" parent=\"ground\" child=\"ring\" location_in_parent=\"-0.01 0.02 0\" "
+        "axis=\"0 0 1\"/>\n"
+        "<Body name=\"finger\" mass=\"0.0155\" center_of_mass=\"0.02 0 0\" "
+        "inertia=\"6.5e-7 2.9e-6 2.8e-6 0 0 0\"/>\n"
+        "<PinJoint name=\"mcp\" parent=\"ground\" child=\"finger\" axis=\"0.1 0 1\"/>\n"
+        "<RingBushing name=\"bushing\" ring_body=\"ring\" finger_body=\"finger\" "
+        "ring_location=\"0.04 -0.02 0\" ring_orientation_deg=\"5 0 10\"/>");
+    Model m(readModelString(xml, r), r);
+    const auto handle = m.findComponentAs<RingBushing>("bushing")->bind(m);
+    SimTK::State s = m.initialState();
+    s.updU()[1] = 3.0;  // flick the finger
+    SimTK::RungeKuttaMersonIntegrator integrator(m.system());
+    integrator.setAccuracy(1e-10);
+    SimTK::TimeStepper stepper(m.system(), integrator);
+    stepper.initialize(s);
+    auto total = [&](const SimTK::State& x) {
+        m.system().realize(x, SimTK::Stage::Acceleration);
+        return m.system().calcEnergy(x) + handle.calcOutputs(x).dissipatedEnergy;
+    };
+    const double e0 = total(integrator.getState());
+    double dissipated = 0;
+    for (int k = 1; k <= 50; ++k) {
+        stepper.stepTo(0.01 * k);
+        EXPECT_NEAR(total(integrator.getState()), e0, 1e-6 * std::abs(e0)) << "t = " << 0.01 * k;
+        dissipated = handle.calcOutputs(integrator.getState()).dissipatedEnergy;
+    }
+    EXPECT_GT(dissipated, 0.1 * (0.5 * 2.9e-6 * 9)) << "the dampers should have taken energy";
+}
+
+TEST(RingBushing, StiffnessAndDampingAreStateParameters) {
+    const auto r = test::deviceRegistry();
+    Model m(readModelString(test::modelXml(kRingOnPin), r), r);
+    const auto handle = m.findComponentAs<RingBushing>("bushing")->bind(m);
+    SimTK::State s = m.initialState();
+    s.updQ()[0] = 0.1;
+    handle.setStiffness(s, {1000, 20000, 20000});
+    handle.setDamping(s, {0, 0, 0});
+    m.system().realize(s, SimTK::Stage::Velocity);
+    const auto doubled = handle.calcOutputs(s);
+    SimTK::State t = m.initialState();
+    t.updQ()[0] = 0.1;
+    m.system().realize(t, SimTK::Stage::Velocity);
+    const auto base = handle.calcOutputs(t);
+    EXPECT_NEAR(doubled.forceInRing[0], 2 * base.forceInRing[0], 1e-12);
+    EXPECT_NEAR(doubled.forceInRing[1], 2 * base.forceInRing[1], 1e-12);
+}
+
+TEST(RingBushing, RejectsNegativeConstants) {
+    const auto r = test::deviceRegistry();
+    std::string xml = kRingOnPin;
+    xml.replace(xml.find("ring_orientation_deg"), 0, "stiffness=\"-1 0 0\" ");
+    EXPECT_NE(test::inputErrorOf([&] { Model m(readModelString(test::modelXml(xml), r, "b.xml"), r); })
+                  .find("b.xml:6: error: RingBushing 'bushing': stiffness and damping must be >= 0"),
+              std::string::npos);
+}
