@@ -28,8 +28,12 @@ nlohmann::json tableJson(const AttributeTable& table) {
         attributes.push_back(e);
     }
     nlohmann::json children = nlohmann::json::array();
-    for (const auto& c : table.childLists())
-        children.push_back({{"element", c.tag}, {"doc", c.doc}, {"attributes", tableJson(*c.table)["attributes"]}});
+    for (const auto& c : table.childLists()) {
+        nlohmann::json child = tableJson(*c.table);
+        child["element"] = c.tag;
+        child["doc"] = c.doc;
+        children.push_back(child);
+    }
     return {{"attributes", attributes}, {"children", children}};
 }
 
