@@ -13,6 +13,7 @@ namespace handexo::cli {
 const Registry& registry();
 
 void addValidateCommand(CLI::App& app);
+void addRunCommand(CLI::App& app);
 void addSchemaCommand(CLI::App& app);
 
 }  // namespace handexo::cli

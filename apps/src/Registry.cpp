@@ -1,12 +1,14 @@
 #include "Commands.h"
 #include "handexo/core/Registry.h"
+#include "handexo/studies/StudyTypes.h"
 
 namespace handexo::cli {
 
 const Registry& registry() {
+    // immutable once filled: every type of every library
     static const Registry all = [] {
         Registry r;
-        registerCoreTypes(r);
+        registerAllTypes(r);
         return r;
     }();
     return all;

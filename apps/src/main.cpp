@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", std::string(HANDEXO_VERSION));
     handexo::cli::addValidateCommand(app);
     handexo::cli::addSchemaCommand(app);
+    handexo::cli::addRunCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

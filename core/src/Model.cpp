@@ -145,6 +145,8 @@ Model::Model(ModelSpec spec, const Registry& registry) : m_impl(std::make_unique
     system.realizeTopology();
     m.initial = system.getDefaultState();
     system.realizeModel(m.initial);
+    system.realize(m.initial, SimTK::Stage::Time);
+    system.prescribe(m.initial);  // prescribed motions set their q and u
     system.realize(m.initial, SimTK::Stage::Position);
     system.project(m.initial, 1e-10);
     // components see the assembled pose (and may realize the state further themselves)

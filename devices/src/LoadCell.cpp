@@ -32,8 +32,14 @@ void LoadCell::connect(ConnectContext& context) {
         if (n < 0) error(context.diagnostics(), "noise must be >= 0 N on every axis");
 }
 
-LoadCell::Handle LoadCell::bind(const Model& model) const {
-    return Handle(m_bushing->bind(model), spec());
+LoadCell::Handle LoadCell::bind(const Model& model) const { return bind(model.built()); }
+
+LoadCell::Handle LoadCell::bind(const SystemBuilder& built) const {
+    return Handle(m_bushing->bind(built), spec());
+}
+
+Vec3 LoadCell::Handle::sensorToGround(const SimTK::State& state, const Vec3& v) const {
+    return m_bushing.ringFrameToGround(state, fromSimTK(bodyFixedXYZ(m_spec.orientation) * toSimTK(v)));
 }
 
 Vec3 LoadCell::Handle::calcForce(const SimTK::State& state) const {
@@ -63,10 +69,21 @@ Vec3 LoadCell::Handle::noiseOf(long sample) const {
     return n;
 }
 
-Vec3 LoadCell::Handle::calcReading(const SimTK::State& state, long sample) const {
+Vec3 LoadCell::Handle::calcDeflection(const SimTK::State& state) const {
+    const SimTK::Vec3 d_F = toSimTK(m_bushing.calcOutputs(state).deflection);
+    return fromSimTK(~bodyFixedXYZ(m_spec.orientation) * d_F);
+}
+
+Vec3 LoadCell::Handle::calcReadingWithoutNoise(const SimTK::State& state) const {
     Vec3 f = calcForce(state);
+    for (int i = 0; i < 3; ++i) f[i] += m_spec.bias[i];
+    return f;
+}
+
+Vec3 LoadCell::Handle::calcReading(const SimTK::State& state, long sample) const {
+    Vec3 f = calcReadingWithoutNoise(state);
     const Vec3 n = noiseOf(sample);
-    for (int i = 0; i < 3; ++i) f[i] += m_spec.bias[i] + n[i];
+    for (int i = 0; i < 3; ++i) f[i] += n[i];
     return f;
 }
 

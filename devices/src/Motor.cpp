@@ -65,6 +65,12 @@ public:
     void setDamping(State& state, double b) const {
         updDiscrete<double>(m_forces, state, m_dampingIndex) = b;
     }
+    double getDamping(const State& state) const {
+        return getDiscrete<double>(m_forces, state, m_dampingIndex);
+    }
+    double getFriction(const State& state) const {
+        return getDiscrete<double>(m_forces, state, m_frictionIndex);
+    }
     void setFriction(State& state, double f) const {
         updDiscrete<double>(m_forces, state, m_frictionIndex) = f;
     }
@@ -117,13 +123,19 @@ void Motor::attachCommand(SystemBuilder& builder, const std::string& motor,
     impl->attach(command);
 }
 
-Motor::Handle Motor::bind(const Model& model) const {
-    return Handle(&dynamic_cast<const MotorImpl&>(*model.built().customForce(name())));
+Motor::Handle Motor::bind(const Model& model) const { return bind(model.built()); }
+
+Motor::Handle Motor::bind(const SystemBuilder& built) const {
+    return Handle(&dynamic_cast<const MotorImpl&>(*built.customForce(name())));
 }
 
 MotorTorques Motor::Handle::calcTorques(const State& state) const { return m_impl->calcTorques(state); }
 void Motor::Handle::setDamping(State& state, double b) const { m_impl->setDamping(state, b); }
 void Motor::Handle::setCoulombFriction(State& state, double f) const { m_impl->setFriction(state, f); }
+double Motor::Handle::getDamping(const State& state) const { return m_impl->getDamping(state); }
+double Motor::Handle::getCoulombFriction(const State& state) const {
+    return m_impl->getFriction(state);
+}
 
 void Motor::describe(const Model& model, const State& state, nlohmann::json& out) const {
     const MotorTorques t = bind(model).calcTorques(state);

@@ -19,6 +19,9 @@ std::shared_ptr<const AttributeTable> RingBushing::attributes() {
         .doc("ring frame in the ring body (x: soft, along the finger; y, z: lateral)");
     t->reference("finger_body", &S::finger_body).required().refersTo("Body")
         .doc("phalanx inside the ring (its station is placed at the ring centre at assembly)");
+    t->text("axes_on", &S::axes_on).choices({"ring", "finger"})
+        .doc("body the spring axes turn with: the ring (a rigid ring) or the finger (the finger "
+             "slides along itself inside a padded ring)");
     t->vec3("stiffness", &S::stiffness).unit("N/m").doc("kx ky kz along the ring frame's axes");
     t->vec3("damping", &S::damping).unit("N*s/m").doc("cx cy cz along the ring frame's axes");
     return t;
@@ -40,14 +43,17 @@ void RingBushing::addToSystem(SystemBuilder& builder) const {
     const SimTK::Transform X_RF(bodyFixedXYZ(s.ring_orientation), toSimTK(s.ring_location));
     auto* impl = new RingBushingImpl(builder.forces(), builder.body(s.ring_body), X_RF,
                                      builder.body(s.finger_body), toSimTK(s.stiffness),
-                                     toSimTK(s.damping));
+                                     toSimTK(s.damping), s.axes_on == "finger");
     SimTK::Force::Custom force(builder.forces(), impl);  // Simbody owns impl
     builder.addForce(name(), force.getForceIndex(), impl);
 }
 
 namespace {
+const RingBushingImpl& implOf(const SystemBuilder& built, const std::string& name) {
+    return dynamic_cast<const RingBushingImpl&>(*built.customForce(name));
+}
 const RingBushingImpl& implOf(const Model& model, const std::string& name) {
-    return dynamic_cast<const RingBushingImpl&>(*model.built().customForce(name));
+    return implOf(model.built(), name);
 }
 }  // namespace
 
@@ -56,8 +62,18 @@ void RingBushing::initState(const Model& model, SimTK::State& state) const {
     implOf(model, name()).placeFingerStation(state);
 }
 
-RingBushing::Handle RingBushing::bind(const Model& model) const {
-    return Handle(&implOf(model, name()));
+RingBushing::Handle RingBushing::bind(const Model& model) const { return bind(model.built()); }
+
+RingBushing::Handle RingBushing::bind(const SystemBuilder& built) const {
+    return Handle(&implOf(built, name()));
+}
+
+Vec3 RingBushing::Handle::ringCentreInGround(const SimTK::State& state) const {
+    return fromSimTK(m_impl->calcRingFrame(state).p());
+}
+
+Vec3 RingBushing::Handle::ringFrameToGround(const SimTK::State& state, const Vec3& v) const {
+    return fromSimTK(m_impl->calcRingFrame(state).R() * toSimTK(v));
 }
 
 RingBushingOutputs RingBushing::Handle::calcOutputs(const SimTK::State& state) const {

@@ -14,19 +14,23 @@ using SimTK::Vector_;
 
 RingBushingImpl::RingBushingImpl(const GeneralForceSubsystem& forces, const MobilizedBody& ring,
                                  const Transform& X_RF, const MobilizedBody& finger,
-                                 const SimTK::Vec3& stiffness, const SimTK::Vec3& damping)
+                                 const SimTK::Vec3& stiffness, const SimTK::Vec3& damping,
+                                 bool frameOnFinger)
     : m_forces(forces),
       m_ring(ring.getMobilizedBodyIndex()),
       m_finger(finger.getMobilizedBodyIndex()),
       m_matter(ring.getMatterSubsystem()),
       m_X_RF(X_RF),
       m_defaultStiffness(stiffness),
-      m_defaultDamping(damping) {}
+      m_defaultDamping(damping),
+      m_frameOnFinger(frameOnFinger) {}
 
 void RingBushingImpl::realizeTopology(State& state) const {
     m_stiffnessIndex = allocateDiscrete(m_forces, state, Stage::Instance, m_defaultStiffness);
     m_dampingIndex = allocateDiscrete(m_forces, state, Stage::Instance, m_defaultDamping);
     m_stationIndex = allocateDiscrete(m_forces, state, Stage::Instance, SimTK::Vec3(0));
+    m_fingerFrameIndex =
+        allocateDiscrete(m_forces, state, Stage::Instance, SimTK::Quaternion());
     m_energyIndex = m_forces.allocateZ(state, Vector(1, 0.0));
 }
 
@@ -35,17 +39,27 @@ RingBushingImpl::Kinematics RingBushingImpl::calcKinematics(const State& state) 
     const MobilizedBody& finger = m_matter.getMobilizedBody(m_finger);
     Kinematics k;
     const Transform& X_GR = ring.getBodyTransform(state);
-    k.X_GF = X_GR * m_X_RF;
+    const Transform& X_GP = finger.getBodyTransform(state);
     k.p_PS = getFingerStation(state);
-    const SimTK::Vec3 p_GS = finger.findStationLocationInGround(state, k.p_PS);
-    const SimTK::Vec3 r_G = p_GS - k.X_GF.p();
-    k.d = ~k.X_GF.R() * r_G;
-    k.p_RS = ~X_GR * p_GS;
-    // rate of the deflection seen from the ring: relative velocity minus the ring's rotation
+    const SimTK::Vec3 p_GS = X_GP * k.p_PS, p_GR = X_GR * m_X_RF.p();
+    const SimTK::Vec3 r_G = p_GS - p_GR;
+    k.X_GF = calcRingFrame(state);
+    const SimTK::Rotation& R_GF = k.X_GF.R();
+    k.d = ~R_GF * r_G;
     const SimTK::Vec3 v_GS = finger.findStationVelocityInGround(state, k.p_PS);
-    const SimTK::Vec3 v_GFo = ring.findStationVelocityInGround(state, m_X_RF.p());
-    const SimTK::Vec3& w_GR = ring.getBodyAngularVelocity(state);
-    k.dDot = ~k.X_GF.R() * (v_GS - v_GFo - w_GR % r_G);
+    const SimTK::Vec3 v_GR = ring.findStationVelocityInGround(state, m_X_RF.p());
+    const SimTK::Vec3& w_GF = m_frameOnFinger ? finger.getBodyAngularVelocity(state)
+                                              : ring.getBodyAngularVelocity(state);
+    // rate seen from the frame: relative velocity less the frame's rotation
+    k.dDot = ~R_GF * (v_GS - v_GR - w_GF % r_G);
+    // the two application points: on the frame's body, the point coincident with the other one
+    if (m_frameOnFinger) {
+        k.onRing = m_X_RF.p();
+        k.onFinger = ~X_GP * p_GR;
+    } else {
+        k.onRing = ~X_GR * p_GS;
+        k.onFinger = k.p_PS;
+    }
     return k;
 }
 
@@ -57,8 +71,8 @@ void RingBushingImpl::calcForce(const State& state, Vector_<SpatialVec>& bodyFor
     // eq. 2, force of the finger on the ring
     const SimTK::Vec3 f_F = K.elementwiseMultiply(k.d) + C.elementwiseMultiply(k.dDot);
     const SimTK::Vec3 f_G = k.X_GF.R() * f_F;
-    m_matter.getMobilizedBody(m_ring).applyForceToBodyPoint(state, k.p_RS, f_G, bodyForces);
-    m_matter.getMobilizedBody(m_finger).applyForceToBodyPoint(state, k.p_PS, -f_G, bodyForces);
+    m_matter.getMobilizedBody(m_ring).applyForceToBodyPoint(state, k.onRing, f_G, bodyForces);
+    m_matter.getMobilizedBody(m_finger).applyForceToBodyPoint(state, k.onFinger, -f_G, bodyForces);
 }
 
 Real RingBushingImpl::calcPotentialEnergy(const State& state) const {
@@ -77,7 +91,13 @@ void RingBushingImpl::placeFingerStation(State& state) const {
     const MobilizedBody& ring = m_matter.getMobilizedBody(m_ring);
     const MobilizedBody& finger = m_matter.getMobilizedBody(m_finger);
     const SimTK::Vec3 p_GFo = ring.findStationLocationInGround(state, m_X_RF.p());
-    updDiscrete<SimTK::Vec3>(m_forces, state, m_stationIndex) = finger.findStationAtGroundPoint(state, p_GFo);
+    const SimTK::Rotation R_GF = ring.getBodyRotation(state) * m_X_RF.R();
+    const SimTK::Rotation R_PF = ~finger.getBodyRotation(state) * R_GF;
+    const SimTK::Vec3 p_PS = finger.findStationAtGroundPoint(state, p_GFo);
+    // (writing an Instance-stage value invalidates the positions read above)
+    updDiscrete<SimTK::Vec3>(m_forces, state, m_stationIndex) = p_PS;
+    updDiscrete<SimTK::Quaternion>(m_forces, state, m_fingerFrameIndex) =
+        R_PF.convertRotationToQuaternion();
 }
 
 RingBushingOutputs RingBushingImpl::calcOutputs(const State& state) const {
@@ -106,6 +126,19 @@ void RingBushingImpl::setDamping(State& state, const SimTK::Vec3& c) const {
 
 SimTK::Vec3 RingBushingImpl::getFingerStation(const State& state) const {
     return getDiscrete<SimTK::Vec3>(m_forces, state, m_stationIndex);
+}
+
+}  // namespace handexo
+
+namespace handexo {
+
+SimTK::Transform RingBushingImpl::calcRingFrame(const State& state) const {
+    const Transform& X_GR = m_matter.getMobilizedBody(m_ring).getBodyTransform(state);
+    // the frame's axes turn with the ring body, or with the finger
+    if (!m_frameOnFinger) return X_GR * m_X_RF;
+    const SimTK::Rotation& R_GP = m_matter.getMobilizedBody(m_finger).getBodyRotation(state);
+    const SimTK::Rotation R_PF(getDiscrete<SimTK::Quaternion>(m_forces, state, m_fingerFrameIndex));
+    return Transform(R_GP * R_PF, X_GR * m_X_RF.p());
 }
 
 }  // namespace handexo

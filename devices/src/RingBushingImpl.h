@@ -10,7 +10,8 @@ class RingBushingImpl : public SimTK::Force::Custom::Implementation {
 public:
     RingBushingImpl(const SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& ring,
                     const SimTK::Transform& X_RF, const SimTK::MobilizedBody& finger,
-                    const SimTK::Vec3& stiffness, const SimTK::Vec3& damping);
+                    const SimTK::Vec3& stiffness, const SimTK::Vec3& damping,
+                    bool frameOnFinger);
 
     void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                    SimTK::Vector_<SimTK::Vec3>& particleForces,
@@ -26,13 +27,16 @@ public:
     void setStiffness(SimTK::State& state, const SimTK::Vec3& k) const;
     void setDamping(SimTK::State& state, const SimTK::Vec3& c) const;
     SimTK::Vec3 getFingerStation(const SimTK::State& state) const;
+    /// X_GF, the ring frame in ground (state realized to Position).
+    SimTK::Transform calcRingFrame(const SimTK::State& state) const;
 
 private:
     struct Kinematics {
-        SimTK::Transform X_GF;
-        SimTK::Vec3 p_PS;   // finger station in P
-        SimTK::Vec3 p_RS;   // point of R coincident with S, in R
-        SimTK::Vec3 d, dDot;  // in F
+        SimTK::Transform X_GF;  // the bushing frame, origin at the ring centre
+        SimTK::Vec3 p_PS;       // finger station in P
+        SimTK::Vec3 onRing;     // where f acts on R, in R
+        SimTK::Vec3 onFinger;   // where -f acts on P, in P
+        SimTK::Vec3 d, dDot;    // in F
     };
     Kinematics calcKinematics(const SimTK::State& state) const;
 
@@ -41,8 +45,10 @@ private:
     const SimTK::SimbodyMatterSubsystem& m_matter;
     SimTK::Transform m_X_RF;
     SimTK::Vec3 m_defaultStiffness, m_defaultDamping;
+    bool m_frameOnFinger;
     // topology resources, allocated once in realizeTopology (Simbody's own pattern)
-    mutable SimTK::DiscreteVariableIndex m_stiffnessIndex, m_dampingIndex, m_stationIndex;
+    mutable SimTK::DiscreteVariableIndex m_stiffnessIndex, m_dampingIndex, m_stationIndex,
+        m_fingerFrameIndex;
     mutable SimTK::ZIndex m_energyIndex;
 };
 

@@ -39,10 +39,21 @@ public:
     public:
         /// The true force of the finger on the ring in the sensor frame, N (no bias or noise).
         Vec3 calcForce(const SimTK::State& state) const;
+        /// The ring bushing's deflection (finger station relative to the ring centre) in the
+        /// sensor frame, m.
+        Vec3 calcDeflection(const SimTK::State& state) const;
+        /// The force with the sensor's bias, N (what a noiseless sensor reports).
+        Vec3 calcReadingWithoutNoise(const SimTK::State& state) const;
         /// Sample `sample` as the sensor reports it: force + bias + noise, N.
         Vec3 calcReading(const SimTK::State& state, long sample) const;
         /// The noise of sample `sample`, N (zero-mean Gaussian, fixed by the seed).
         Vec3 noiseOf(long sample) const;
+        /// Centre of the ring carrying the sensor, in ground, m (Position).
+        Vec3 ringCentreInGround(const SimTK::State& state) const {
+            return m_bushing.ringCentreInGround(state);
+        }
+        /// A vector given in the sensor frame, expressed in ground (state realized to Position).
+        Vec3 sensorToGround(const SimTK::State& state, const Vec3& v) const;
         double samplePeriod() const { return 1.0 / m_spec.sample_rate; }
 
     private:
@@ -53,6 +64,7 @@ public:
         LoadCellSpec m_spec;
     };
     Handle bind(const Model& model) const;
+    Handle bind(const SystemBuilder& built) const;
 
     static std::shared_ptr<const AttributeTable> attributes();
 

@@ -61,6 +61,8 @@ public:
         MotorTorques calcTorques(const SimTK::State& state) const;
         void setDamping(SimTK::State& state, double damping) const;
         void setCoulombFriction(SimTK::State& state, double friction) const;
+        double getDamping(const SimTK::State& state) const;
+        double getCoulombFriction(const SimTK::State& state) const;
 
     private:
         friend class Motor;
@@ -68,6 +70,7 @@ public:
         const MotorImpl* m_impl;
     };
     Handle bind(const Model& model) const;
+    Handle bind(const SystemBuilder& built) const;
 
     static std::shared_ptr<const AttributeTable> attributes();
 

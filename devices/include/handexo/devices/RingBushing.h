@@ -12,9 +12,13 @@
 /// \par Theory
 /// Deflection d = R_GF^T (p_S - p_Fo), expressed in F, and its rate ddot taken in F. The force of
 /// the finger on the ring, in F, is f = K d + C ddot with K = diag(kx, ky, kz), C = diag(cx, cy, cz)
-/// (eq. 2). It acts on R at the point of R coincident with S, and -f acts on P at S, so the element
-/// stores V = 1/2 d^T K d and dissipates ddot^T C ddot (as Simbody's LinearBushing does for its
-/// translational part). The dissipated energy is integrated as one continuous state.
+/// (eq. 2). F's axes turn with the ring body (`axes_on="ring"`, a rigid ring) or with the phalanx
+/// (`axes_on="finger"`: x stays along the finger, which slides inside a padded ring), with F's
+/// orientation at the assembly either way. f acts on the ring at the point of the frame's body
+/// coincident with the other body's point and -f on the other at its point (f on R at the point
+/// coincident with S, -f on P at S, for axes on the ring), so the element stores
+/// V = 1/2 d^T K d and dissipates ddot^T C ddot, as Simbody's LinearBushing does for its
+/// translational part. The dissipated energy is integrated as one continuous state.
 /// Stiffness, damping and the finger station are Instance-stage values of the State: a sweep may
 /// change them without rebuilding the system.
 
@@ -34,6 +38,8 @@ struct RingBushingSpec : SpecOf<RingBushingSpec> {
     Vec3 ring_location{0, 0, 0};           ///< p_Ro_Fo, m, in R
     Vec3 ring_orientation{0, 0, 0};        ///< R_RF, body-fixed x-y-z angles, rad
     std::string finger_body;               ///< phalanx inside the ring
+    /// "ring": the axes turn with the ring body; "finger": with the phalanx (x stays along it)
+    std::string axes_on = "ring";
     Vec3 stiffness{500, 10000, 10000};     ///< kx ky kz, N/m (paper Table 2)
     Vec3 damping{80, 200, 200};            ///< cx cy cz, N*s/m (paper Table 2)
 };
@@ -69,6 +75,10 @@ public:
     class Handle {
     public:
         RingBushingOutputs calcOutputs(const SimTK::State& state) const;
+        /// The ring frame's origin (the ring centre) in ground, m (state realized to Position).
+        Vec3 ringCentreInGround(const SimTK::State& state) const;
+        /// `v` (in the ring frame F) expressed in ground, at `state` (Position).
+        Vec3 ringFrameToGround(const SimTK::State& state, const Vec3& v) const;
         /// Changes the stiffness / damping in `state` (invalidates Instance stage).
         void setStiffness(SimTK::State& state, const Vec3& k) const;
         void setDamping(SimTK::State& state, const Vec3& c) const;
@@ -79,6 +89,8 @@ public:
         const RingBushingImpl* m_impl;
     };
     Handle bind(const Model& model) const;
+    /// The same, while the system is being built (for components that read the bushing).
+    Handle bind(const SystemBuilder& built) const;
 
     static std::shared_ptr<const AttributeTable> attributes();
 };

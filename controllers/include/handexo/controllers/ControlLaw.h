@@ -1,0 +1,102 @@
+#pragma once
+/// \file
+/// A controller's law, free of Simbody: what it reads, what it keeps, what it commands. The
+/// Controller component (Controller.h) runs a law inside the Simbody system, continuously or
+/// sampled with a hold, and keeps the law's states and parameters in the State.
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace handexo {
+
+/// The geometry an inverse-kinematics law needs: the ring centre moves on a circle about the
+/// ring gear's axis, and the ring gear turns `ratio` times the motor angle. All in ground.
+struct RingKinematics {
+    std::array<double, 3> axis{0, 0, 1};    ///< unit axis of the ring gear, positive sense
+    std::array<double, 3> centre{0, 0, 0};  ///< a point on that axis, m
+    std::array<double, 3> ring{0, 0, 0};    ///< ring centre at zero motor angle, m
+    double ratio = -1;                       ///< ring gear angle / motor angle
+
+    /// Ring centre at motor angle theta, m.
+    std::array<double, 3> ringAt(double theta) const;
+    /// The motor angle that puts the ring centre closest to `x` (rad), unwrapped near `near`.
+    double motorAngleClosestTo(const std::array<double, 3>& x, double near) const;
+};
+
+/// What a law reads at one instant.
+struct ControlInputs {
+    double time = 0;                       ///< s
+    double motorAngle = 0;                 ///< theta, rad
+    double motorSpeed = 0;                 ///< theta dot, rad/s
+    std::array<double, 3> force{0, 0, 0};  ///< measured ring force (finger on ring), N, in ground
+};
+
+/// What a law commands.
+struct ControlOutputs {
+    double torque = 0;        ///< tau, N*m, before the motor's limit
+    double desiredAngle = 0;  ///< theta_d, rad (the current angle for laws without one)
+};
+
+class ControlLaw {
+public:
+    virtual ~ControlLaw() = default;
+    /// Names of the law's tunable parameters, in the order of the `p` arrays below.
+    virtual std::vector<std::string> parameterNames() const = 0;
+    /// Number of internal states (e.g. the admittance's virtual point position and velocity).
+    virtual int stateCount() const { return 0; }
+    /// Internal states at the start of a run.
+    virtual std::vector<double> initialStates(const RingKinematics&, const ControlInputs&,
+                                              const double* p) const {
+        return {};
+    }
+    /// Continuous mode: time derivative of the internal states.
+    virtual void calcStateDerivatives(const ControlInputs&, const double* p, const double* x,
+                                      double* xDot) const {}
+    /// Sampled mode: advances the internal states over one sample period dt (s).
+    virtual void step(const ControlInputs&, const double* p, double dt, double* x) const {}
+    /// The command at the inputs and internal states.
+    virtual ControlOutputs calcOutputs(const ControlInputs&, const RingKinematics&,
+                                       const double* p, const double* x) const = 0;
+};
+
+/// Zero torque: the exoskeleton only feels the motor's own damping and friction.
+class PassiveLaw : public ControlLaw {
+public:
+    std::vector<std::string> parameterNames() const override { return {}; }
+    ControlOutputs calcOutputs(const ControlInputs& in, const RingKinematics&, const double*,
+                               const double*) const override {
+        return {0.0, in.motorAngle};
+    }
+};
+
+/// Paper eq. 1: tau = kp (theta_d - theta) - kd theta_dot, with theta_d given.
+/// Parameters: kp (N*m/rad), kd (N*m*s/rad), target (rad).
+class PDLaw : public ControlLaw {
+public:
+    std::vector<std::string> parameterNames() const override { return {"kp", "kd", "target"}; }
+    ControlOutputs calcOutputs(const ControlInputs& in, const RingKinematics&, const double* p,
+                               const double*) const override;
+};
+
+/// The paper's admittance controller (section 2.2, Fig. 3): a virtual end-effector point of mass m
+/// and damping c, starting at rest at the ring centre, driven by the measured ring force,
+/// m x'' + c x' = F (in ground, task space); inverse kinematics gives the motor angle that puts
+/// the ring centre closest to x; eq. 1 turns it into a torque. States: x (m), x' (m/s).
+/// Parameters: m (kg), c (N*s/m), kp (N*m/rad), kd (N*m*s/rad).
+/// Sampled mode integrates the point semi-implicitly (damping implicit, then position with the
+/// new velocity), stable for every m > 0 and dt.
+class AdmittanceLaw : public ControlLaw {
+public:
+    std::vector<std::string> parameterNames() const override { return {"m", "c", "kp", "kd"}; }
+    int stateCount() const override { return 6; }
+    std::vector<double> initialStates(const RingKinematics& k, const ControlInputs& in,
+                                      const double* p) const override;
+    void calcStateDerivatives(const ControlInputs& in, const double* p, const double* x,
+                              double* xDot) const override;
+    void step(const ControlInputs& in, const double* p, double dt, double* x) const override;
+    ControlOutputs calcOutputs(const ControlInputs& in, const RingKinematics& k, const double* p,
+                               const double* x) const override;
+};
+
+}  // namespace handexo

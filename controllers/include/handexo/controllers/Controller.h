@@ -1,0 +1,115 @@
+#pragma once
+/// \file
+/// A device controller as a model component: it reads the load cell, the motor angle and speed
+/// and commands the motor torque, running its ControlLaw either continuously (its states are
+/// Simbody z states, integrated with the system) or sampled at `sample_rate` with a hold (its
+/// states are discrete variables, updated by a periodic event; the hardware loop ran at 155 Hz),
+/// optionally on sensor readings `delay` seconds old. The law's parameters are Instance-stage
+/// values of the State: a sweep can change them without rebuilding the system.
+///
+/// The measured force is the load cell's reading (bias included; noise in sampled mode only)
+/// expressed in ground. Inverse kinematics uses the circle the ring centre moves on about the
+/// gear of the ring's exoskeleton part (`ring_gear`), which turns `gear_ratio` times the motor.
+
+#include <memory>
+
+#include "handexo/controllers/ControlLaw.h"
+#include "handexo/core/Component.h"
+
+namespace SimTK {
+class State;
+}
+
+namespace handexo {
+
+class ControllerImpl;
+class LoadCell;
+class Motor;
+
+/// Fields every controller spec has.
+struct ControllerFields {
+    std::string motor = "motor";                ///< the Motor it drives
+    std::string load_cell = "load_cell";        ///< the LoadCell it reads
+    std::string ring_gear = "index_gear_angle"; ///< coordinate of the ring part's gear
+    double gear_ratio = -1;                     ///< ring gear angle / motor angle
+    double sample_rate = 0;                     ///< Hz; 0 = continuous
+    double delay = 0;                           ///< s, sensor delay (sampled mode only)
+};
+
+/// What a controller reports at a State.
+struct ControllerReport {
+    double torque = 0;        ///< commanded torque, N*m (before the motor's limit)
+    double desiredAngle = 0;  ///< theta_d, rad
+    std::vector<double> states;  ///< the law's internal states (admittance: x, x')
+};
+
+class Controller : public Component {
+public:
+    ComponentKind kind() const override { return ComponentKind::Force; }
+    void validate(Diagnostics& diagnostics) const override;
+    void connect(ConnectContext& context) override;
+    std::vector<std::string> requiredComponents() const override;
+    void addToSystem(SystemBuilder& builder) const override;
+    void initState(const Model& model, SimTK::State& state) const override;
+    void describe(const Model& model, const SimTK::State& state,
+                  nlohmann::json& out) const override;
+
+    virtual const ControllerFields& fields() const = 0;
+    virtual const ControlLaw& law() const = 0;
+    /// The law's parameters from the spec, in law().parameterNames() order.
+    virtual std::vector<double> parameters() const = 0;
+    bool isSampled() const { return fields().sample_rate > 0; }
+
+    class Handle {
+    public:
+        ControllerReport calcReport(const SimTK::State& state) const;
+        /// Sets the law parameter `name` in `state` (Instance stage); throws InputError naming
+        /// the known parameters for an unknown name.
+        void setParameter(SimTK::State& state, const std::string& name, double value) const;
+        double getParameter(const SimTK::State& state, const std::string& name) const;
+
+    private:
+        friend class Controller;
+        explicit Handle(const ControllerImpl* impl) : m_impl(impl) {}
+        const ControllerImpl* m_impl;
+    };
+    Handle bind(const Model& model) const;
+
+private:
+    const Motor* m_motor = nullptr;
+    const LoadCell* m_cell = nullptr;
+    std::string m_ringJoint;
+};
+
+/// Controller built from spec S (S derives from ControllerFields) running law L.
+template <class S, class L>
+class ControllerOf : public Controller {
+public:
+    explicit ControllerOf(S spec) : m_spec(std::move(spec)) {}
+    const ComponentSpec& baseSpec() const override { return m_spec; }
+    const S& spec() const { return m_spec; }
+    const ControllerFields& fields() const override { return m_spec; }
+    const ControlLaw& law() const override { return m_law; }
+    std::vector<double> parameters() const override { return m_spec.parameters(); }
+
+private:
+    S m_spec;
+    L m_law;
+};
+
+namespace detail {
+/// Adds the ControllerFields attributes to a controller's table.
+template <class S>
+void addControllerAttributes(AttributeTable& t) {
+    t.reference<S>("motor", &S::motor).refersTo("Motor").doc("the motor it drives");
+    t.reference<S>("load_cell", &S::load_cell).refersTo("LoadCell").doc("the load cell it reads");
+    t.text<S>("ring_gear", &S::ring_gear).doc("coordinate of the ring part's gear (for IK)");
+    t.real<S>("gear_ratio", &S::gear_ratio).doc("ring gear angle / motor angle");
+    t.real<S>("sample_rate", &S::sample_rate).unit("Hz").bounds(Bounds::nonNegative())
+        .doc("control loop rate; 0 runs it continuously");
+    t.real<S>("delay", &S::delay).unit("s").bounds(Bounds::nonNegative())
+        .doc("age of the sensor readings the loop uses (sampled mode)");
+}
+}  // namespace detail
+
+}  // namespace handexo

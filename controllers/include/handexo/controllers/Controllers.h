@@ -1,0 +1,42 @@
+#pragma once
+/// \file
+/// The three controllers of the paper (section 2.2-2.3) and their registration.
+
+#include "handexo/controllers/Controller.h"
+
+namespace handexo {
+
+class Registry;
+
+/// Passive mode: zero torque; the exoskeleton feels only the motor's damping and friction.
+struct PassiveControllerSpec : SpecOf<PassiveControllerSpec>, ControllerFields {
+    static constexpr const char* kTypeName = "PassiveController";
+    std::vector<double> parameters() const { return {}; }
+};
+using PassiveController = ControllerOf<PassiveControllerSpec, PassiveLaw>;
+
+/// Paper eq. 1 towards a given motor angle.
+struct PDControllerSpec : SpecOf<PDControllerSpec>, ControllerFields {
+    static constexpr const char* kTypeName = "PDController";
+    double kp = 1;            ///< N*m/rad
+    double kd = 0;            ///< N*m*s/rad
+    double target_angle = 0;  ///< theta_d, rad
+    std::vector<double> parameters() const { return {kp, kd, target_angle}; }
+};
+using PDController = ControllerOf<PDControllerSpec, PDLaw>;
+
+/// Virtual end-effector mass driven by the ring force, inverse kinematics, eq. 1.
+struct AdmittanceControllerSpec : SpecOf<AdmittanceControllerSpec>, ControllerFields {
+    static constexpr const char* kTypeName = "AdmittanceController";
+    double m = 0.01;   ///< virtual mass, kg
+    double c = 0.01;   ///< virtual damping, N*s/m
+    double kp = 1;     ///< N*m/rad
+    double kd = 0;     ///< N*m*s/rad
+    std::vector<double> parameters() const { return {m, c, kp, kd}; }
+};
+using AdmittanceController = ControllerOf<AdmittanceControllerSpec, AdmittanceLaw>;
+
+/// PassiveController, PDController, AdmittanceController.
+void registerControllerTypes(Registry& registry);
+
+}  // namespace handexo

@@ -1,0 +1,78 @@
+#include "handexo/controllers/ControlLaw.h"
+
+#include <cmath>
+
+namespace handexo {
+
+namespace {
+using V = std::array<double, 3>;
+V sub(const V& a, const V& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+V add(const V& a, const V& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+V scale(const V& a, double s) { return {a[0] * s, a[1] * s, a[2] * s}; }
+double dot(const V& a, const V& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+V cross(const V& a, const V& b) {
+    return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+}  // namespace
+
+V RingKinematics::ringAt(double theta) const {
+    // Rodrigues: the ring's arm from the axis turned by ratio * theta
+    const V r0 = sub(ring, centre);
+    const V along = scale(axis, dot(axis, r0));
+    const V radial = sub(r0, along);
+    const double phi = ratio * theta;
+    return add(add(centre, along),
+               add(scale(radial, std::cos(phi)), scale(cross(axis, radial), std::sin(phi))));
+}
+
+double RingKinematics::motorAngleClosestTo(const V& x, double near) const {
+    // the closest point of the circle lies in the direction of x's radial part
+    const V r0 = sub(ring, centre), rx = sub(x, centre);
+    const V a = sub(r0, scale(axis, dot(axis, r0)));
+    const V b = sub(rx, scale(axis, dot(axis, rx)));
+    const double phi = std::atan2(dot(axis, cross(a, b)), dot(a, b));
+    double theta = phi / ratio;
+    // the ring gear angle is defined modulo 2 pi: take the branch nearest the current angle
+    const double period = 2 * M_PI / std::abs(ratio);
+    theta += period * std::round((near - theta) / period);
+    return theta;
+}
+
+ControlOutputs PDLaw::calcOutputs(const ControlInputs& in, const RingKinematics&, const double* p,
+                                  const double*) const {
+    const double kp = p[0], kd = p[1], target = p[2];
+    return {kp * (target - in.motorAngle) - kd * in.motorSpeed, target};
+}
+
+std::vector<double> AdmittanceLaw::initialStates(const RingKinematics& k, const ControlInputs& in,
+                                                 const double*) const {
+    // at rest at the ring centre
+    const V x = k.ringAt(in.motorAngle);
+    return {x[0], x[1], x[2], 0, 0, 0};
+}
+
+void AdmittanceLaw::calcStateDerivatives(const ControlInputs& in, const double* p, const double* x,
+                                         double* xDot) const {
+    const double m = p[0], c = p[1];
+    for (int i = 0; i < 3; ++i) {
+        xDot[i] = x[3 + i];
+        xDot[3 + i] = (in.force[i] - c * x[3 + i]) / m;
+    }
+}
+
+void AdmittanceLaw::step(const ControlInputs& in, const double* p, double dt, double* x) const {
+    const double m = p[0], c = p[1];
+    for (int i = 0; i < 3; ++i) {
+        x[3 + i] = (x[3 + i] + dt * in.force[i] / m) / (1 + dt * c / m);
+        x[i] += dt * x[3 + i];
+    }
+}
+
+ControlOutputs AdmittanceLaw::calcOutputs(const ControlInputs& in, const RingKinematics& k,
+                                          const double* p, const double* x) const {
+    const double kp = p[2], kd = p[3];
+    const double desired = k.motorAngleClosestTo({x[0], x[1], x[2]}, in.motorAngle);
+    return {kp * (desired - in.motorAngle) - kd * in.motorSpeed, desired};
+}
+
+}  // namespace handexo

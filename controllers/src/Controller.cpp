@@ -1,0 +1,110 @@
+#include "handexo/controllers/Controller.h"
+
+#include <nlohmann/json.hpp>
+
+#include "ControllerImpl.h"
+#include "handexo/core/Model.h"
+#include "handexo/core/PinJoint.h"
+#include "handexo/devices/Motor.h"
+
+namespace handexo {
+
+void Controller::validate(Diagnostics& diagnostics) const {
+    if (fields().gear_ratio == 0) error(diagnostics, "gear_ratio must be non-zero");
+    if (fields().delay > 0 && fields().sample_rate == 0)
+        error(diagnostics, "a sensor delay needs a sampled loop (sample_rate > 0)");
+}
+
+void Controller::connect(ConnectContext& context) {
+    m_motor = context.require<Motor>(*this, "motor", fields().motor, "Motor");
+    m_cell = context.require<LoadCell>(*this, "load_cell", fields().load_cell, "LoadCell");
+    m_ringJoint.clear();
+    for (const Component* c : context.components()) {
+        if (auto pin = dynamic_cast<const PinJoint*>(c))
+            if (pin->coordinateName() == fields().ring_gear) m_ringJoint = c->name();
+    }
+    if (m_ringJoint.empty())
+        error(context.diagnostics(),
+              "ring_gear '" + fields().ring_gear + "' is not the coordinate of a PinJoint");
+}
+
+std::vector<std::string> Controller::requiredComponents() const {
+    return {fields().motor, fields().load_cell, m_ringJoint};
+}
+
+namespace {
+const ControllerImpl& implOf(const SystemBuilder& built, const std::string& name) {
+    return dynamic_cast<const ControllerImpl&>(*built.customForce(name));
+}
+}  // namespace
+
+void Controller::addToSystem(SystemBuilder& builder) const {
+    auto* impl = new ControllerImpl(builder.forces(), *this, m_cell->bind(builder),
+                                    builder.coordinate(m_motor->spec().coordinate));
+    SimTK::Force::Custom force(builder.forces(), impl);  // Simbody owns impl
+    builder.addForce(name(), force.getForceIndex(), impl);
+    Motor::attachCommand(builder, fields().motor, impl);
+    if (isSampled()) builder.system().addEventHandler(new ControllerSampler(*impl, 1.0 / fields().sample_rate));
+}
+
+void Controller::initState(const Model& model, SimTK::State& state) const {
+    const SystemBuilder& built = model.built();
+    model.system().realize(state, SimTK::Stage::Position);
+    // the ring centre's circle about the ring gear's axis, in ground
+    const CoordinateInfo& gear = built.coordinate(fields().ring_gear);
+    const SimTK::MobilizedBody& part = built.matter().getMobilizedBody(gear.body);
+    const SimTK::Transform X_GF = part.getParentMobilizedBody().getBodyTransform(state) *
+                                  part.getInboardFrame(state);
+    RingKinematics k;
+    k.axis = fromSimTK(X_GF.z());  // Simbody pins turn about z of their inboard frame
+    k.centre = fromSimTK(X_GF.p());
+    k.ratio = fields().gear_ratio;
+    // the ring centre now, turned back to zero motor angle
+    k.ring = m_cell->bind(built).ringCentreInGround(state);
+    const CoordinateInfo& motor = built.coordinate(m_motor->spec().coordinate);
+    k.ring = k.ringAt(-built.matter().getMobilizedBody(motor.body).getOneQ(state, motor.qInMobilizer));
+    implOf(built, name()).initialize(state, k);
+}
+
+Controller::Handle Controller::bind(const Model& model) const {
+    return Handle(&implOf(model.built(), name()));
+}
+
+ControllerReport Controller::Handle::calcReport(const SimTK::State& state) const {
+    return m_impl->calcReport(state);
+}
+
+namespace {
+int parameterIndex(const Controller& c, const std::string& name) {
+    const auto names = c.law().parameterNames();
+    for (std::size_t i = 0; i < names.size(); ++i)
+        if (names[i] == name) return int(i);
+    std::string known;
+    for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+    throw InputError(c.location(), c.typeName(), c.name(),
+                     "has no parameter '" + name + "' (parameters: " +
+                         (known.empty() ? "none" : known) + ")");
+}
+}  // namespace
+
+void Controller::Handle::setParameter(SimTK::State& state, const std::string& name,
+                                      double value) const {
+    m_impl->updParameters(state)[parameterIndex(m_impl->controller(), name)] = value;
+}
+
+double Controller::Handle::getParameter(const SimTK::State& state, const std::string& name) const {
+    return m_impl->getParameters(state)[parameterIndex(m_impl->controller(), name)];
+}
+
+void Controller::describe(const Model& model, const SimTK::State& state, nlohmann::json& out) const {
+    const ControllerReport r = bind(model).calcReport(state);
+    out["motor"] = fields().motor;
+    out["sample_rate"] = fields().sample_rate;
+    out["torque"] = r.torque;
+    out["desired_angle"] = r.desiredAngle;
+    const auto names = law().parameterNames();
+    const auto values = parameters();
+    for (std::size_t i = 0; i < names.size(); ++i) out["parameters"][names[i]] = values[i];
+}
+
+}  // namespace handexo

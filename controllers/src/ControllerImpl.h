@@ -1,0 +1,68 @@
+#pragma once
+// The Simbody side of a Controller: keeps the law's parameters and states in the State, supplies
+// the motor's command, and in sampled mode updates itself from a periodic event.
+
+#include "handexo/controllers/Controller.h"
+#include "handexo/core/StateVariables.h"
+#include "handexo/core/SystemBuilder.h"
+#include "handexo/devices/LoadCell.h"
+#include "handexo/devices/MotorCommand.h"
+
+namespace handexo {
+
+class ControllerImpl : public SimTK::Force::Custom::Implementation, public MotorCommand {
+public:
+    ControllerImpl(const SimTK::GeneralForceSubsystem& forces, const Controller& controller,
+                   LoadCell::Handle cell, const CoordinateInfo& motor);
+
+    // Force::Custom: applies nothing itself (the Motor applies the command)
+    void calcForce(const SimTK::State&, SimTK::Vector_<SimTK::SpatialVec>&,
+                   SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override {}
+    SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+    void realizeTopology(SimTK::State& state) const override;
+    void realizeAcceleration(const SimTK::State& state) const override;
+
+    // MotorCommand
+    double calcCommandedTorque(const SimTK::State& state) const override;
+
+    /// Start of a run: parameters from the spec, ring geometry, states at rest (Position realized).
+    void initialize(SimTK::State& state, const RingKinematics& kinematics) const;
+    /// One control-loop sample (sampled mode): read, step, command, hold.
+    void sample(SimTK::State& state) const;
+
+    ControllerReport calcReport(const SimTK::State& state) const;
+    const SimTK::Vector& getParameters(const SimTK::State& state) const;
+    SimTK::Vector& updParameters(SimTK::State& state) const;
+    const Controller& controller() const { return m_controller; }
+
+private:
+    ControlInputs calcInputs(const SimTK::State& state, const SimTK::Vec3& forceInSensor) const;
+    const double* states(const SimTK::State& state) const;
+    int delaySamples() const;
+
+    const SimTK::GeneralForceSubsystem& m_forces;
+    const Controller& m_controller;
+    LoadCell::Handle m_cell;
+    const SimTK::SimbodyMatterSubsystem& m_matter;
+    SimTK::MobilizedBodyIndex m_motorBody;
+    int m_motorQ;
+    // topology resources, allocated once in realizeTopology (Simbody's own pattern)
+    mutable SimTK::DiscreteVariableIndex m_parameterIndex, m_kinematicsIndex;
+    mutable SimTK::DiscreteVariableIndex m_sampledStateIndex, m_heldIndex, m_bufferIndex;
+    mutable SimTK::ZIndex m_zIndex;
+};
+
+/// Runs ControllerImpl::sample at the controller's rate.
+class ControllerSampler : public SimTK::PeriodicEventHandler {
+public:
+    ControllerSampler(const ControllerImpl& impl, double period)
+        : SimTK::PeriodicEventHandler(period), m_impl(impl) {}
+    void handleEvent(SimTK::State& state, SimTK::Real, bool&) const override {
+        m_impl.sample(state);
+    }
+
+private:
+    const ControllerImpl& m_impl;
+};
+
+}  // namespace handexo

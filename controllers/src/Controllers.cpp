@@ -1,0 +1,48 @@
+#include "handexo/controllers/Controllers.h"
+
+#include "handexo/core/Registry.h"
+
+namespace handexo {
+
+namespace {
+
+std::shared_ptr<const AttributeTable> passiveAttributes() {
+    auto t = AttributeTable::forRecord<PassiveControllerSpec>();
+    detail::addControllerAttributes<PassiveControllerSpec>(*t);
+    return t;
+}
+
+std::shared_ptr<const AttributeTable> pdAttributes() {
+    using S = PDControllerSpec;
+    auto t = AttributeTable::forRecord<S>();
+    detail::addControllerAttributes<S>(*t);
+    t->real("kp", &S::kp).unit("N*m/rad").bounds(Bounds::nonNegative()).doc("proportional gain");
+    t->real("kd", &S::kd).unit("N*m*s/rad").bounds(Bounds::nonNegative()).doc("derivative gain");
+    t->angle("target_angle", &S::target_angle).doc("desired motor angle theta_d");
+    return t;
+}
+
+std::shared_ptr<const AttributeTable> admittanceAttributes() {
+    using S = AdmittanceControllerSpec;
+    auto t = AttributeTable::forRecord<S>();
+    detail::addControllerAttributes<S>(*t);
+    t->real("m", &S::m).unit("kg").bounds(Bounds::positive()).doc("virtual end-effector mass");
+    t->real("c", &S::c).unit("N*s/m").bounds(Bounds::nonNegative())
+        .doc("virtual end-effector damping");
+    t->real("kp", &S::kp).unit("N*m/rad").bounds(Bounds::nonNegative()).doc("proportional gain");
+    t->real("kd", &S::kd).unit("N*m*s/rad").bounds(Bounds::nonNegative()).doc("derivative gain");
+    return t;
+}
+
+}  // namespace
+
+void registerControllerTypes(Registry& r) {
+    r.add<PassiveControllerSpec, PassiveController>("zero motor torque (passive mode)",
+                                                    passiveAttributes());
+    r.add<PDControllerSpec, PDController>("PD law towards a given motor angle (eq. 1)",
+                                          pdAttributes());
+    r.add<AdmittanceControllerSpec, AdmittanceController>(
+        "virtual mass driven by the ring force, IK, then eq. 1", admittanceAttributes());
+}
+
+}  // namespace handexo

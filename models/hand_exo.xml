@@ -1,0 +1,30 @@
+<?xml version="1.0"?>
+<!-- The hand wearing the exoskeleton (paper Fig. 2b): hand.xml and exo.xml, tied together by the
+     finger rings. Check it with `handexo validate models/hand_exo.xml --json`.
+
+     RINGS. Each ring is a tri-directional spring-damper (paper eq. 2) between a point on an
+     exoskeleton part and its partner on a phalanx, coincident at this initial assembly. Ring frame
+     x: along the phalanx (the soft sliding direction), y and z lateral. Positions in the exo part
+     frames (see exo.xml for E); they follow from the hand geometry [E]:
+       index ring: on the proximal phalanx's joint axis 20 mm distal of the MCP centre, i.e.
+         (0.00702, -0.04754, 0.00702) in the hand frame; x along MCP->PIP.
+       thumb ring: midway along the thumb's proximal phalanx, (0.0313, -0.0145, -0.0356) in the
+         hand frame; x along thumb MCP->IP.
+     Constants: Table 2 for the index ring [C] (kx 500, ky = kz 10000 N/m; cx 80, cy = cz
+     200 N s/m). The paper gives none for the thumb ring; it gets the same [E]. -->
+<handexo version="1">
+  <include file="hand.xml"/>
+  <include file="exo.xml"/>
+
+  <RingBushing name="index_ring" ring_body="index_part" finger_body="proximal_phalanx"
+               ring_location="0.03249 0.00528 -0.01457" ring_orientation_deg="0 -10.0 10.14"
+               stiffness="500 10000 10000" damping="80 200 200"/>
+  <RingBushing name="thumb_ring" ring_body="thumb_part" finger_body="thumb_proximal"
+               ring_location="-0.00055 0.02956 -0.04519" ring_orientation_deg="0 21.3 26.72"
+               stiffness="500 10000 10000" damping="80 200 200"/>
+
+  <!-- The tri-axial load cell on the index ring: its z axis is perpendicular to the phalanx in the
+       plane of flexion, pointing palmar, so a finger pushing the ring into flexion reads +z (the
+       paper's "Z force"). Sensor frame = ring frame turned 180 deg about its x. 155 Hz [C]. -->
+  <LoadCell name="load_cell" bushing="index_ring" orientation_deg="180 0 0" sample_rate="155"/>
+</handexo>

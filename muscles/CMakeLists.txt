@@ -1,0 +1,5 @@
+handexo_add_library(NAME muscles SIMBODY_PCH
+    SOURCES
+        src/AppliedTension.cpp src/HillMuscle.cpp src/MuscleFiber.cpp src/MusclePath.cpp
+        src/MuscleTypes.cpp src/PathTensionForce.cpp src/ThelenCurves.cpp
+    PUBLIC_DEPS handexo::core)

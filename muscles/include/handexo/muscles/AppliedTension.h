@@ -1,0 +1,37 @@
+#pragma once
+/// \file
+/// The tension a HillMuscle applies to the system, as a study sets it in a State.
+
+namespace SimTK {
+class State;
+}
+
+namespace handexo {
+
+namespace detail {
+class PathTensionImpl;
+}
+
+/// A handle on one muscle's applied tension T (N): a discrete variable of the State
+/// (Stage::Dynamics; default 0 N) read by the muscle's Force::Custom, which pulls the path's
+/// bodies with T along every segment. Setting it invalidates Stage::Dynamics of that State only.
+/// Get one from HillMuscle::bindTension once; set() and get() then look nothing up. Valid while
+/// the Model it came from lives. T < 0 (pushing) is applied as given.
+class AppliedTension {
+public:
+    AppliedTension() = default;
+
+    /// Sets T, N.
+    void set(SimTK::State& state, double tension) const;
+    /// T in `state`, N.
+    double get(const SimTK::State& state) const;
+    bool isBound() const { return m_force != nullptr; }
+
+private:
+    friend class HillMuscle;
+    explicit AppliedTension(const detail::PathTensionImpl& force) : m_force(&force) {}
+
+    const detail::PathTensionImpl* m_force = nullptr;
+};
+
+}  // namespace handexo

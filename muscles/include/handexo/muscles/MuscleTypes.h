@@ -1,0 +1,12 @@
+#pragma once
+/// \file
+/// Registration of the muscle component types.
+
+namespace handexo {
+
+class Registry;
+
+/// HillMuscle.
+void registerMuscleTypes(Registry& registry);
+
+}  // namespace handexo

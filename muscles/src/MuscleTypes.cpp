@@ -1,0 +1,14 @@
+#include "handexo/muscles/MuscleTypes.h"
+
+#include "handexo/core/Registry.h"
+#include "handexo/muscles/HillMuscle.h"
+
+namespace handexo {
+
+void registerMuscleTypes(Registry& r) {
+    r.add<HillMuscleSpec, HillMuscle>(
+        "Hill-type muscle (Thelen 2003) on a via-point path; applies a State-held tension",
+        HillMuscle::attributes());
+}
+
+}  // namespace handexo

@@ -1,0 +1,39 @@
+#pragma once
+// Private: the Force::Custom through which a HillMuscle pulls on the bodies its path crosses.
+// Includes Simbody; include from .cpp files only.
+
+#include "handexo/core/StateVariables.h"
+#include "handexo/core/SystemBuilder.h"
+#include "handexo/muscles/MusclePath.h"
+
+namespace handexo::detail {
+
+/// Applies a tension T (N) along a muscle path: for every segment whose ends lie on different
+/// bodies, the point force T e_k on the start point and -T e_k on the end point (e_k the unit
+/// vector from start to end), so the path's ends are pulled together. T is a discrete variable of
+/// the force subsystem that invalidates Stage::Dynamics; its default is 0 N.
+/// Generalized force on coordinate q: Q = -T dL/dq = r T (r the moment arm).
+class PathTensionImpl : public SimTK::Force::Custom::Implementation {
+public:
+    PathTensionImpl(const SimTK::SimbodyMatterSubsystem& matter,
+                    const SimTK::GeneralForceSubsystem& forces, MusclePath path)
+        : m_matter(matter), m_forces(forces), m_path(std::move(path)) {}
+
+    void realizeTopology(SimTK::State& state) const override;
+    void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                   SimTK::Vector_<SimTK::Vec3>& particleForces,
+                   SimTK::Vector& mobilityForces) const override;
+    SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+
+    double getTension(const SimTK::State& state) const;
+    void setTension(SimTK::State& state, double tension) const;
+
+private:
+    const SimTK::SimbodyMatterSubsystem& m_matter;
+    const SimTK::GeneralForceSubsystem& m_forces;
+    MusclePath m_path;
+    // where the tension lives in every State; set once in realizeTopology (Simbody's pattern)
+    mutable SimTK::DiscreteVariableIndex m_tensionIndex;
+};
+
+}  // namespace handexo::detail

@@ -1,0 +1,16 @@
+handexo_add_library(NAME studies SIMBODY_PCH
+    SOURCES
+        src/DirectLoadSharingSolver.cpp
+        src/HybridStudy.cpp
+        src/IpoptLoadSharingSolver.cpp
+        src/LoadSharingProblem.cpp
+        src/LoadSharingResult.cpp
+        src/LoadSharingSolverFactory.cpp
+        src/PrescribedCoordinate.cpp
+        src/StudyIntegrator.cpp
+        src/StudySettings.cpp
+        src/StudySummary.cpp
+        src/StudyTypes.cpp
+        src/Trajectory.cpp
+    PUBLIC_DEPS handexo::controllers handexo::muscles handexo::core Eigen3::Eigen
+    PRIVATE_DEPS PkgConfig::IPOPT)

@@ -1,0 +1,59 @@
+#pragma once
+/// \file
+/// The hybrid inverse/forward dynamics study of the paper (section 2.3).
+///
+/// \par What one run does
+/// The finger coordinates with a PrescribedCoordinate follow their trajectories (Simbody Motion,
+/// position level); everything else (the exoskeleton's gear train, the thumb) is integrated
+/// forward, driven by the motor torque and the ring forces. At every reported frame the run
+/// realizes the state to Acceleration, reads the torques the prescribed coordinates need
+/// (`findMotionForces`), computes each muscle's moment arms and maximum attainable force at that
+/// state, solves the load sharing problem (paper eq. 3) and records a row.
+///
+/// \par Muscles that pull on free bodies
+/// A muscle that spans a forward-dynamics coordinate (the FDI ulnar head spans the thumb's CMC)
+/// applies its latest solved force to the system: after each frame its tension in the State is
+/// set to a * fmax and the integrator restarts from there (a zero-order hold of one report
+/// interval). The torques that tension already exerts on the prescribed coordinates are added
+/// back to the ID torques before load sharing, so the muscles balance the whole demand and the
+/// held force is not counted twice.
+
+#include <functional>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "handexo/core/Table.h"
+
+namespace SimTK {
+class State;
+}
+
+namespace handexo {
+
+class Model;
+
+/// A finished run: the table (one row per frame) and its summary.
+struct StudyRun {
+    Table table;
+    nlohmann::json summary;
+};
+
+class HybridStudy {
+public:
+    /// Finds the study's parts in `model` (a Study element, at least one PrescribedCoordinate, the
+    /// motor, load cell and controller, the muscles, LoadSharing). Throws InputError naming what
+    /// is missing.
+    explicit HybridStudy(const Model& model);
+    ~HybridStudy();
+
+    /// Runs from `initial` (a state of the model, e.g. model.initialState() with parameters set).
+    /// `progress` is called with the fraction done, at most every few milliseconds of work.
+    StudyRun run(const SimTK::State& initial,
+                 const std::function<void(double)>& progress = {}) const;
+
+private:
+    struct Parts;
+    std::unique_ptr<Parts> m_parts;
+};
+
+}  // namespace handexo

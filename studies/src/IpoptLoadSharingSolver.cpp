@@ -1,0 +1,312 @@
+#include "handexo/studies/IpoptLoadSharingSolver.h"
+
+#include <IpIpoptApplication.hpp>
+#include <IpIpoptData.hpp>
+#include <IpTNLP.hpp>
+#include <IpoptConfig.h>
+#include <dlfcn.h>
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
+namespace handexo {
+
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// the name of an Ipopt return code, as IpReturnCodes_inc.h spells it
+const char* codeName(Ipopt::ApplicationReturnStatus status) {
+    switch (status) {
+        case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
+        case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
+        case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
+        case Ipopt::Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
+        case Ipopt::Diverging_Iterates: return "Diverging_Iterates";
+        case Ipopt::User_Requested_Stop: return "User_Requested_Stop";
+        case Ipopt::Feasible_Point_Found: return "Feasible_Point_Found";
+        case Ipopt::Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
+        case Ipopt::Restoration_Failed: return "Restoration_Failed";
+        case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
+        case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
+        case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
+        case Ipopt::Invalid_Problem_Definition: return "Invalid_Problem_Definition";
+        case Ipopt::Invalid_Option: return "Invalid_Option";
+        case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected";
+        case Ipopt::Unrecoverable_Exception: return "Unrecoverable_Exception";
+        case Ipopt::NonIpopt_Exception_Thrown: return "NonIpopt_Exception_Thrown";
+        case Ipopt::Insufficient_Memory: return "Insufficient_Memory";
+        case Ipopt::Internal_Error: return "Internal_Error";
+    }
+    return "unknown Ipopt return code";
+}
+
+LoadSharingStatus toStatus(Ipopt::ApplicationReturnStatus status) {
+    switch (status) {
+        case Ipopt::Solve_Succeeded: return LoadSharingStatus::Solved;
+        case Ipopt::Solved_To_Acceptable_Level: return LoadSharingStatus::SolvedToAcceptableLevel;
+        case Ipopt::Maximum_Iterations_Exceeded: return LoadSharingStatus::MaxIterations;
+        default: return LoadSharingStatus::Failed;
+    }
+}
+
+// whether Ipopt got as far as building its algorithm, so that ReOptimizeTNLP may follow
+bool algorithmRan(Ipopt::ApplicationReturnStatus status) {
+    switch (status) {
+        case Ipopt::Not_Enough_Degrees_Of_Freedom:
+        case Ipopt::Invalid_Problem_Definition:
+        case Ipopt::Invalid_Option:
+        case Ipopt::Unrecoverable_Exception:
+        case Ipopt::NonIpopt_Exception_Thrown:
+        case Ipopt::Insufficient_Memory:
+        case Ipopt::Internal_Error: return false;
+        default: return true;
+    }
+}
+
+// the TNLP view of one LoadSharingProblem; bound to a problem and a result for one solve
+class LoadSharingTnlp : public Ipopt::TNLP {
+public:
+    void bind(const LoadSharingProblem& problem, LoadSharingResult& out, bool warm) {
+        m_problem = &problem;
+        m_out = &out;
+        m_warm = warm;
+        m_finalized = false;
+        m_hessian.resize(problem.getNumMuscles(), problem.getNumMuscles());
+    }
+    void unbind() { m_problem = nullptr, m_out = nullptr; }
+    bool isFinalized() const { return m_finalized; }
+
+    bool get_nlp_info(Index& n, Index& m, Index& nnzJacobian, Index& nnzHessian,
+                      IndexStyleEnum& style) override {
+        n = m_problem->getNumMuscles();
+        m = 0;
+        nnzJacobian = 0;
+        nnzHessian = n * (n + 1) / 2;
+        style = C_STYLE;
+        return true;
+    }
+
+    bool get_bounds_info(Index n, Number* xL, Number* xU, Index, Number*, Number*) override {
+        std::fill(xL, xL + n, m_problem->getMinActivation());
+        std::fill(xU, xU + n, m_problem->getMaxActivation());
+        return true;
+    }
+
+    bool get_starting_point(Index n, bool initX, Number* x, bool initZ, Number* zL, Number* zU,
+                            Index, bool, Number*) override {
+        const double lower = m_problem->getMinActivation();
+        const double upper = m_problem->getMaxActivation();
+        if (initX) {
+            // the previous frame's activations, or a low activation
+            for (Index i = 0; i < n; ++i)
+                x[i] = m_warm ? std::clamp(m_out->activations[i], lower, upper)
+                              : std::min(lower + 0.1, upper);
+        }
+        if (initZ) {
+            if (!m_warm) return false;
+            for (Index i = 0; i < n; ++i) {
+                zL[i] = m_out->lowerBoundMultipliers[i];
+                zU[i] = m_out->upperBoundMultipliers[i];
+            }
+        }
+        return true;  // no constraints, so no lambda to set
+    }
+
+    bool eval_f(Index n, const Number* x, bool, Number& f) override {
+        f = m_problem->calcObjective(Eigen::Map<const Eigen::VectorXd>(x, n));
+        return true;
+    }
+
+    bool eval_grad_f(Index n, const Number* x, bool, Number* gradient) override {
+        Eigen::Map<Eigen::VectorXd> g(gradient, n);
+        m_problem->calcGradient(Eigen::Map<const Eigen::VectorXd>(x, n), g);
+        return true;
+    }
+
+    bool eval_g(Index, const Number*, bool, Index, Number*) override { return true; }
+
+    bool eval_jac_g(Index, const Number*, bool, Index, Index, Index*, Index*, Number*) override {
+        return true;
+    }
+
+    bool eval_h(Index n, const Number* x, bool, Number objFactor, Index, const Number*, bool,
+                Index, Index* rows, Index* cols, Number* values) override {
+        // dense lower triangle, row by row
+        if (!values) {
+            Index k = 0;
+            for (Index i = 0; i < n; ++i)
+                for (Index j = 0; j <= i; ++j) rows[k] = i, cols[k] = j, ++k;
+            return true;
+        }
+        m_problem->calcHessian(Eigen::Map<const Eigen::VectorXd>(x, n), m_hessian);
+        Index k = 0;
+        for (Index i = 0; i < n; ++i)
+            for (Index j = 0; j <= i; ++j) values[k++] = objFactor * m_hessian(i, j);
+        return true;
+    }
+
+    void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number* zL,
+                           const Number* zU, Index, const Number*, const Number*, Number f,
+                           const Ipopt::IpoptData* data,
+                           Ipopt::IpoptCalculatedQuantities*) override {
+        LoadSharingResult& out = *m_out;
+        out.activations = Eigen::Map<const Eigen::VectorXd>(x, n);
+        out.lowerBoundMultipliers = Eigen::Map<const Eigen::VectorXd>(zL, n);
+        out.upperBoundMultipliers = Eigen::Map<const Eigen::VectorXd>(zU, n);
+        out.objective = f;  // at Ipopt's relaxed bounds; recomputed at the projected x
+        out.iterations = data ? data->iter_count() : 0;
+        m_finalized = true;
+    }
+
+private:
+    const LoadSharingProblem* m_problem = nullptr;
+    LoadSharingResult* m_out = nullptr;
+    bool m_warm = false;
+    bool m_finalized = false;
+    Eigen::MatrixXd m_hessian;
+};
+
+void setOption(Ipopt::OptionsList& list, const std::string& name, const std::string& value) {
+    if (!list.SetStringValue(name, value))
+        throw std::invalid_argument("IpoptLoadSharingSolver: Ipopt rejects option " + name +
+                                    " = " + value);
+}
+void setOption(Ipopt::OptionsList& list, const std::string& name, double value) {
+    if (!list.SetNumericValue(name, value))
+        throw std::invalid_argument("IpoptLoadSharingSolver: Ipopt rejects option " + name +
+                                    " = " + std::to_string(value));
+}
+void setOption(Ipopt::OptionsList& list, const std::string& name, int value) {
+    if (!list.SetIntegerValue(name, value))
+        throw std::invalid_argument("IpoptLoadSharingSolver: Ipopt rejects option " + name +
+                                    " = " + std::to_string(value));
+}
+
+}  // namespace
+
+struct IpoptLoadSharingSolver::Impl {
+    IpoptLoadSharingOptions options;
+    Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+    Ipopt::SmartPtr<LoadSharingTnlp> tnlp;
+    int preparedSize = -1;  // n of the problem the application can re-optimize, or -1
+    int warm = -1;          // current warm-start options: -1 unset, 0 cold, 1 warm
+    int hessianConstant = -1;
+    int sameStructure = -1;
+};
+
+IpoptLoadSharingSolver::IpoptLoadSharingSolver(const IpoptLoadSharingOptions& options)
+    : m_impl(std::make_unique<Impl>()) {
+    m_impl->options = options;
+    // no console journal unless output is asked for (Ipopt reports bad options there too)
+    m_impl->app = new Ipopt::IpoptApplication(options.printLevel > 0);
+    m_impl->tnlp = new LoadSharingTnlp();
+    Ipopt::OptionsList& list = *m_impl->app->Options();
+
+    // silence, stopping rules, algorithm
+    setOption(list, "print_level", options.printLevel);
+    setOption(list, "sb", std::string("yes"));
+    setOption(list, "print_user_options", std::string("no"));
+    setOption(list, "tol", options.tolerance);
+    setOption(list, "acceptable_tol", options.acceptableTolerance);
+    setOption(list, "max_iter", options.maxIterations);
+    setOption(list, "mu_strategy", options.muStrategy);
+    setOption(list, "linear_solver", options.linearSolver);
+    setOption(list, "bound_relax_factor", options.boundRelaxFactor);
+    for (const char* name : {"warm_start_bound_push", "warm_start_bound_frac",
+                             "warm_start_slack_bound_push", "warm_start_slack_bound_frac",
+                             "warm_start_mult_bound_push"})
+        setOption(list, name, options.warmStartBoundPush);
+    for (const auto& [name, value] : options.stringOptions) setOption(list, name, value);
+    for (const auto& [name, value] : options.numericOptions) setOption(list, name, value);
+    for (const auto& [name, value] : options.integerOptions) setOption(list, name, value);
+
+    // no options file: a stray ipopt.opt in the working directory must not change results
+    if (m_impl->app->Initialize("") != Ipopt::Solve_Succeeded)
+        throw std::invalid_argument("IpoptLoadSharingSolver: Ipopt rejects the options");
+    if (!options.outputFile.empty())
+        m_impl->app->OpenOutputFile(options.outputFile,
+                                    static_cast<Ipopt::EJournalLevel>(options.filePrintLevel));
+}
+
+IpoptLoadSharingSolver::~IpoptLoadSharingSolver() = default;
+IpoptLoadSharingSolver::IpoptLoadSharingSolver(IpoptLoadSharingSolver&&) noexcept = default;
+IpoptLoadSharingSolver& IpoptLoadSharingSolver::operator=(IpoptLoadSharingSolver&&) noexcept =
+    default;
+
+const IpoptLoadSharingOptions& IpoptLoadSharingSolver::getOptions() const {
+    return m_impl->options;
+}
+
+void IpoptLoadSharingSolver::solve(const LoadSharingProblem& problem, LoadSharingResult& out) {
+    Impl& impl = *m_impl;
+    const int n = problem.getNumMuscles();
+    Ipopt::OptionsList& list = *impl.app->Options();
+
+    // warm start from the result passed in when it is a usable point
+    const int warm = impl.options.warmStart && out.hasActivations(n) &&
+                     out.lowerBoundMultipliers.size() == n &&
+                     out.upperBoundMultipliers.size() == n &&
+                     out.lowerBoundMultipliers.allFinite() && out.upperBoundMultipliers.allFinite();
+    if (warm != impl.warm) {
+        setOption(list, "warm_start_init_point", std::string(warm ? "yes" : "no"));
+        setOption(list, "mu_init", warm ? impl.options.warmStartMuInit : 0.1);
+        impl.warm = warm;
+    }
+    // re-optimizing a problem of the same size may keep Ipopt's structures (and MUMPS's
+    // symbolic factorization); a first solve must not claim to
+    const bool reoptimize = impl.preparedSize == n;
+    const int sameStructure = reoptimize && impl.options.reuseStructure;
+    if (sameStructure != impl.sameStructure) {
+        setOption(list, "warm_start_same_structure", std::string(sameStructure ? "yes" : "no"));
+        impl.sameStructure = sameStructure;
+    }
+    // for p = 2 the Hessian is asked once a solve; not when the structure is kept, since Ipopt
+    // then keeps its cached constant Hessian from frame to frame
+    const int hessianConstant = problem.getExponent() == 2.0 && !sameStructure;
+    if (hessianConstant != impl.hessianConstant) {
+        setOption(list, "hessian_constant", std::string(hessianConstant ? "yes" : "no"));
+        impl.hessianConstant = hessianConstant;
+    }
+
+    impl.tnlp->bind(problem, out, warm);
+    const Ipopt::ApplicationReturnStatus code =
+        reoptimize ? impl.app->ReOptimizeTNLP(Ipopt::GetRawPtr(impl.tnlp))
+                   : impl.app->OptimizeTNLP(Ipopt::GetRawPtr(impl.tnlp));
+    impl.preparedSize = algorithmRan(code) ? n : -1;
+    const bool finalized = impl.tnlp->isFinalized();
+    impl.tnlp->unbind();
+
+    // the rest of the result, from the point Ipopt ended at (NaN if it reported none)
+    out.status = toStatus(code);
+    out.message = std::string("Ipopt: ") + codeName(code);
+    out.solver = "ipopt";
+    if (!finalized) {
+        out.iterations = 0;
+        out.objective = kNaN;
+        out.activations.setConstant(n, kNaN);
+        out.lowerBoundMultipliers.setConstant(n, kNaN);
+        out.upperBoundMultipliers.setConstant(n, kNaN);
+    }
+    if (finalized) out.objective = problem.calcObjective(out.activations);
+    out.forces.resize(n);
+    problem.calcForces(out.activations, out.forces);
+    out.residual.resize(problem.getNumCoordinates());
+    problem.calcResidual(out.activations, out.residual);
+}
+
+std::string IpoptLoadSharingSolver::getHeaderVersion() { return IPOPT_VERSION; }
+
+std::string IpoptLoadSharingSolver::findLibraryPath() const {
+    // the vtable pointer of the application lives in the library that constructed it
+    const void* vtable = *reinterpret_cast<void* const*>(Ipopt::GetRawPtr(m_impl->app));
+    Dl_info info;
+    if (dladdr(vtable, &info) == 0 || info.dli_fname == nullptr) return "";
+    return info.dli_fname;
+}
+
+}  // namespace handexo

@@ -1,0 +1,124 @@
+#include "handexo/studies/PrescribedCoordinate.h"
+
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "handexo/core/Model.h"
+#include "handexo/core/PinJoint.h"
+#include "handexo/core/SystemBuilder.h"
+#include "handexo/core/Table.h"
+#include "handexo/core/TwoAxisJoint.h"
+
+namespace handexo {
+
+namespace {
+
+// q(t) of the trajectory, for the one q of a pin mobilizer
+class TrajectoryMotion : public SimTK::Motion::Custom::Implementation {
+public:
+    explicit TrajectoryMotion(std::shared_ptr<const Trajectory> trajectory)
+        : m_trajectory(std::move(trajectory)) {}
+    Implementation* clone() const override { return new TrajectoryMotion(*this); }
+    SimTK::Motion::Level getLevel(const SimTK::State&) const override {
+        return SimTK::Motion::Position;
+    }
+    void calcPrescribedPosition(const SimTK::State& s, int nq, SimTK::Real* q) const override {
+        q[0] = m_trajectory->value(s.getTime());
+    }
+    void calcPrescribedPositionDot(const SimTK::State& s, int nq, SimTK::Real* qDot) const override {
+        qDot[0] = m_trajectory->velocity(s.getTime());
+    }
+    void calcPrescribedPositionDotDot(const SimTK::State& s, int nq,
+                                      SimTK::Real* qDotDot) const override {
+        qDotDot[0] = m_trajectory->acceleration(s.getTime());
+    }
+
+private:
+    std::shared_ptr<const Trajectory> m_trajectory;
+};
+
+}  // namespace
+
+std::shared_ptr<const AttributeTable> PrescribedCoordinate::attributes() {
+    using S = PrescribedCoordinateSpec;
+    auto t = AttributeTable::forRecord<S>();
+    t->text("coordinate", &S::coordinate).required().doc("coordinate to prescribe (a pin's)");
+    t->text("shape", &S::shape).choices({"constant", "raised_cosine", "file"})
+        .doc("constant, raised_cosine (closing-opening cycles) or file (spline through a table)");
+    t->angle("offset", &S::offset).doc("constant value, or the base of the raised cosine");
+    t->angle("amplitude", &S::amplitude).doc("rise of the raised cosine");
+    t->real("period", &S::period).unit("s").bounds(Bounds::positive())
+        .doc("duration of one closing-opening cycle");
+    t->integer("cycles", &S::cycles).bounds(Bounds::nonNegative())
+        .doc("number of cycles (0: repeat for ever)");
+    t->real("start_time", &S::start_time).unit("s").doc("time the first cycle starts");
+    t->text("file", &S::file).doc("CSV or .sto table for shape=\"file\" (relative to this file)");
+    t->text("column", &S::column).doc("table column (default: the coordinate's name)");
+    t->boolean("in_degrees", &S::in_degrees).doc("the table's angles are in degrees");
+    return t;
+}
+
+void PrescribedCoordinate::validate(Diagnostics& diagnostics) const {
+    if (spec().shape == "file" && spec().file.empty())
+        error(diagnostics, "shape=\"file\" needs a file");
+}
+
+void PrescribedCoordinate::connect(ConnectContext& context) {
+    const auto& s = spec();
+    m_joint.clear();
+    for (const Component* c : context.components()) {
+        if (auto pin = dynamic_cast<const PinJoint*>(c)) {
+            if (pin->coordinateName() == s.coordinate) m_joint = c->name();
+        } else if (auto two = dynamic_cast<const TwoAxisJoint*>(c)) {
+            if (two->firstCoordinateName() == s.coordinate ||
+                two->secondCoordinateName() == s.coordinate)
+                m_joint = c->name();
+        }
+    }
+    if (m_joint.empty()) {
+        error(context.diagnostics(), "coordinate '" + s.coordinate + "' belongs to no joint");
+        return;
+    }
+    if (s.shape == "constant") {
+        m_trajectory = std::make_shared<ConstantTrajectory>(s.offset);
+    } else if (s.shape == "raised_cosine") {
+        m_trajectory = std::make_shared<RaisedCosineTrajectory>(s.amplitude, s.period, s.cycles,
+                                                                s.offset, s.start_time);
+    } else {
+        namespace fs = std::filesystem;
+        fs::path path(s.file);
+        if (path.is_relative()) path = fs::path(location().file).parent_path() / path;
+        try {
+            const Table table = readTable(path.string());
+            const std::string column = s.column.empty() ? s.coordinate : s.column;
+            if (table.find("time") < 0 || table.find(column) < 0) {
+                error(context.diagnostics(), "table '" + path.string() + "' needs columns 'time' and '" +
+                                                 column + "'");
+                return;
+            }
+            std::vector<double> q = table.column(column);
+            if (s.in_degrees || table.inDegrees)
+                for (double& v : q) v *= M_PI / 180;
+            m_trajectory = std::make_shared<SplineTrajectory>(table.column("time"), q);
+        } catch (const InputError& e) {
+            for (const auto& d : e.diagnostics()) context.diagnostics().error(d);
+        } catch (const std::invalid_argument& e) {
+            error(context.diagnostics(), "table '" + path.string() + "': " + e.what());
+        }
+    }
+}
+
+void PrescribedCoordinate::addToSystem(SystemBuilder& builder) const {
+    const CoordinateInfo& c = builder.coordinate(spec().coordinate);
+    SimTK::Motion::Custom(builder.matter().updMobilizedBody(c.body),
+                          new TrajectoryMotion(m_trajectory));
+}
+
+void PrescribedCoordinate::summarize(const Model&, const SimTK::State&,
+                                     nlohmann::json& summary) const {
+    for (auto& c : summary["coordinates"])
+        if (c["name"] == spec().coordinate) c["prescribed"] = true;
+}
+
+}  // namespace handexo

@@ -1,0 +1,34 @@
+#include "StudyIntegrator.h"
+
+#include <stdexcept>
+
+namespace handexo {
+
+std::unique_ptr<SimTK::Integrator> makeStudyIntegrator(const SimTK::MultibodySystem& system,
+                                                       const StudySettingsSpec& settings) {
+    std::unique_ptr<SimTK::Integrator> integrator;
+    const std::string& name = settings.integrator;
+    if (name == "rk_merson") {
+        integrator = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(system);
+    } else if (name == "rk3") {
+        integrator = std::make_unique<SimTK::RungeKutta3Integrator>(system);
+    } else if (name == "rk_feldberg") {
+        integrator = std::make_unique<SimTK::RungeKuttaFeldbergIntegrator>(system);
+    } else if (name == "semi_explicit_euler2") {
+        integrator = std::make_unique<SimTK::SemiExplicitEuler2Integrator>(system);
+    } else if (name == "cpodes") {
+        integrator = std::make_unique<SimTK::CPodesIntegrator>(system, SimTK::CPodes::BDF,
+                                                               SimTK::CPodes::Newton);
+    } else {
+        throw std::invalid_argument("unknown integrator '" + name + "'");
+    }
+    integrator->setAccuracy(settings.accuracy);
+    integrator->setConstraintTolerance(std::min(1e-8, settings.accuracy));
+    if (settings.fixed_step > 0) integrator->setFixedStepSize(settings.fixed_step);
+    // a frame ends exactly at each report time
+    integrator->setFinalTime(settings.duration);
+    integrator->setReturnEveryInternalStep(false);
+    return integrator;
+}
+
+}  // namespace handexo

@@ -1,0 +1,29 @@
+#include "handexo/studies/StudyTypes.h"
+
+#include "handexo/controllers/Controllers.h"
+#include "handexo/core/Registry.h"
+#include "handexo/devices/DeviceTypes.h"
+#include "handexo/muscles/MuscleTypes.h"
+#include "handexo/studies/PrescribedCoordinate.h"
+#include "handexo/studies/StudySettings.h"
+
+namespace handexo {
+
+void registerStudyTypes(Registry& r) {
+    r.add<StudySettingsSpec, StudySettings>("duration, reporting and integrator of a study",
+                                            StudySettings::attributes());
+    r.add<LoadSharingSettingsSpec, LoadSharingSettings>(
+        "muscle load sharing (paper eq. 3) at every frame", LoadSharingSettings::attributes());
+    r.add<PrescribedCoordinateSpec, PrescribedCoordinate>(
+        "drives a coordinate along a trajectory (an ID joint)", PrescribedCoordinate::attributes());
+}
+
+void registerAllTypes(Registry& r) {
+    registerCoreTypes(r);
+    registerMuscleTypes(r);
+    registerDeviceTypes(r);
+    registerControllerTypes(r);
+    registerStudyTypes(r);
+}
+
+}  // namespace handexo

@@ -1,0 +1,79 @@
+// Registration of the muscle types and the full hand model as `handexo validate` builds it.
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "MuscleTestSupport.h"
+#include "handexo/core/Gravity.h"
+#include "handexo/core/ModelSummary.h"
+#include "handexo/muscles/MuscleTypes.h"
+
+namespace handexo {
+namespace {
+
+TEST(MuscleTypes, RegistersHillMuscleWithItsPathPoints) {
+    Registry r;
+    registerMuscleTypes(r);
+    const ComponentType& t = r.get("HillMuscle");
+    EXPECT_NE(t.attributes->find("max_isometric_force"), nullptr);
+    EXPECT_TRUE(t.attributes->find("pennation_angle")->acceptsDegrees());
+    EXPECT_EQ(t.attributes->find("optimal_fiber_length")->unitName(), "m");
+    ASSERT_EQ(t.attributes->childLists().size(), 1u);
+    EXPECT_EQ(t.attributes->childLists()[0].tag, "PathPoint");
+    EXPECT_THROW(registerMuscleTypes(r), std::logic_error);
+}
+
+TEST(MuscleTypes, HandModelBuildsWithItsJointsAndMuscles) {
+    const Registry r = test::muscleRegistry();
+    const auto model = test::loadHand(r);
+    const nlohmann::json summary = summarizeModel(*model);
+    EXPECT_EQ(summary["mobilities"], 8);
+    EXPECT_EQ(summary["independent_dofs"], 8);
+    EXPECT_EQ(summary["muscles"].size(), 6u);
+    std::vector<std::string> coordinates;
+    for (const auto& c : summary["coordinates"])
+        coordinates.push_back(c["name"].get<std::string>());
+    EXPECT_EQ(coordinates, (std::vector<std::string>{"mcp_flexion", "mcp_abduction", "pip_flexion",
+                                                     "dip_flexion", "cmc_flexion", "cmc_abduction",
+                                                     "thumb_mcp_flexion", "thumb_ip_flexion"}));
+    // gravity along the hand's -x (the gear axes, parallel to the MCP flexion axis)
+    ASSERT_EQ(summary["forces"].size(), 1u);
+    const auto* g = model->spec().findAs<GravitySpec>("gravity");
+    ASSERT_NE(g, nullptr);
+    EXPECT_EQ(g->acceleration, (Vec3{-9.80665, 0, 0}));
+}
+
+TEST(MuscleTypes, HandFlexionMovesTheFingertipPalmar) {
+    const Registry r = test::muscleRegistry();
+    const auto model = test::loadHand(r);
+    const StationInfo& tip = model->built().station("index_tip");
+    for (const char* joint : {"mcp_flexion", "pip_flexion", "dip_flexion"}) {
+        SimTK::State s = model->initialState();
+        model->system().realize(s, SimTK::Stage::Position);
+        const auto& body = model->matter().getMobilizedBody(tip.body);
+        const double z0 = body.findStationLocationInGround(s, tip.location)[2];
+        test::setCoordinate(*model, s, joint, test::deg(10));
+        model->system().realize(s, SimTK::Stage::Position);
+        EXPECT_LT(body.findStationLocationInGround(s, tip.location)[2], z0 - 1e-3) << joint;
+    }
+}
+
+TEST(MuscleTypes, ThumbFlexionMovesTheThumbTipTowardTheIndex) {
+    // positive thumb flexion carries the tip ulnarly (-x), toward the index finger
+    const Registry r = test::muscleRegistry();
+    const auto model = test::loadHand(r);
+    const StationInfo& tip = model->built().station("thumb_tip");
+    for (const char* joint : {"cmc_flexion", "thumb_mcp_flexion", "thumb_ip_flexion"}) {
+        SimTK::State s = model->initialState();
+        model->system().realize(s, SimTK::Stage::Position);
+        const auto& body = model->matter().getMobilizedBody(tip.body);
+        const double x0 = body.findStationLocationInGround(s, tip.location)[0];
+        test::setCoordinate(*model, s, joint, test::deg(10));
+        model->system().realize(s, SimTK::Stage::Position);
+        EXPECT_LT(body.findStationLocationInGround(s, tip.location)[0], x0 - 1e-3) << joint;
+    }
+}
+
+}  // namespace
+}  // namespace handexo
