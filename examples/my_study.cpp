@@ -8,6 +8,7 @@
 #include "handexo/core/Model.h"
 #include "handexo/core/SystemBuilder.h"
 #include "handexo/core/XmlModel.h"
+#include "handexo/studies/StudyTypes.h"
 
 int main(int argc, char** argv) {
     if (argc != 2) {
@@ -16,7 +17,7 @@ int main(int argc, char** argv) {
     }
     try {
         handexo::Registry registry;
-        handexo::registerCoreTypes(registry);
+        handexo::registerAllTypes(registry);
         handexo::Model model(handexo::readModelFile(argv[1], registry), registry);
 
         // every run has its own State; the built system is shared and const

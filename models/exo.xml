@@ -30,7 +30,7 @@
        inertia reflected through its 353.5:1 gearbox is not modelled (the paper's passive mode
        shows only a small damping). -->
   <Body name="motor_gear" mass="0.005" inertia="4.5e-8 9e-8 4.5e-8 0 0 0"/>
-  <PinJoint name="motor_gear_pin" parent="exo_base" child="motor_gear" axis="0 1 0"
+  <PinJoint name="motor_gear_pin" parent="exo_base" child="motor_gear" axis="0 -1 0"
             location_in_parent="-0.006 0 0" coordinate="motor_angle"
             range_min_deg="-90" range_max_deg="90"/>
 
@@ -38,7 +38,7 @@
        kg cm^2. Frame origin on the gear axis; centre of mass midway to the ring [E]. -->
   <Body name="index_part" mass="0.0295" center_of_mass="0.0162 0.0026 -0.0073"
         inertia="6.11e-6 5.56e-5 5.58e-5 0 0 0"/>
-  <PinJoint name="index_gear_pin" parent="exo_base" child="index_part" axis="0 1 0"
+  <PinJoint name="index_gear_pin" parent="exo_base" child="index_part" axis="0 -1 0"
             location_in_parent="0.006 0 0" coordinate="index_gear_angle"
             range_min_deg="-90" range_max_deg="90"/>
 
@@ -46,11 +46,14 @@
        kg cm^2. Centre of mass midway to the thumb ring [E]. -->
   <Body name="thumb_part" mass="0.0064" center_of_mass="-0.0003 0.0148 -0.0226"
         inertia="9.2e-7 6.51e-6 6.43e-6 0 0 0"/>
-  <PinJoint name="thumb_gear_pin" parent="exo_base" child="thumb_part" axis="0 1 0"
+  <PinJoint name="thumb_gear_pin" parent="exo_base" child="thumb_part" axis="0 -1 0"
             location_in_parent="0.006 0 -0.012" coordinate="thumb_gear_angle"
             range_min_deg="-90" range_max_deg="90"/>
 
-  <!-- Three equal gears [C]: motor +t turns the index gear -t and that the thumb gear +t. -->
+  <!-- Three equal gears [C]: motor +t turns the index gear -t and that the thumb gear +t. All
+       three pins turn about -y_E (down), so that the motor angle is positive while the finger
+       flexes (the index part then turns by a negative angle about -y_E, i.e. palmar), as the
+       paper's Fig. 7 plots it. -->
   <GearTrain name="gears" device="exoskeleton">
     <Mesh driver="motor_angle" driven="index_gear_angle" ratio="-1"/>
     <Mesh driver="index_gear_angle" driven="thumb_gear_angle" ratio="-1"/>

@@ -11,7 +11,13 @@
        thumb ring: midway along the thumb's proximal phalanx, (0.0313, -0.0145, -0.0356) in the
          hand frame; x along thumb MCP->IP.
      Constants: Table 2 for the index ring [C] (kx 500, ky = kz 10000 N/m; cx 80, cy = cz
-     200 N s/m). The paper gives none for the thumb ring; it gets the same [E]. -->
+     200 N s/m). The paper gives none for the thumb ring [E]: lateral as Table 2, but a loose
+     slide along the thumb, kx 50 N/m and cx 8 N s/m. Why: with this geometry the thumb part's ring
+     moves almost along the thumb's own proximal phalanx, which a straight, passive thumb cannot
+     follow (its CMC rotations move the metacarpal head across its axis, not along it); with the
+     index ring's kx 500, cx 80 the thumb ring slid 8.8 mm at full flexion and loaded the gear
+     train so that the index ring's peak force rose from 2.4 N to 7.0 N (measured with
+     `handexo run models/studies/paper_passive.xml --set thumb_ring.stiffness=...`). -->
 <handexo version="1">
   <include file="hand.xml"/>
   <include file="exo.xml"/>
@@ -21,7 +27,7 @@
                stiffness="500 10000 10000" damping="80 200 200"/>
   <RingBushing name="thumb_ring" ring_body="thumb_part" finger_body="thumb_proximal"
                ring_location="-0.00055 0.02956 -0.04519" ring_orientation_deg="0 21.3 26.72"
-               stiffness="500 10000 10000" damping="80 200 200"/>
+               stiffness="50 10000 10000" damping="8 200 200"/>
 
   <!-- The tri-axial load cell on the index ring: its z axis is perpendicular to the phalanx in the
        plane of flexion, pointing palmar, so a finger pushing the ring into flexion reads +z (the

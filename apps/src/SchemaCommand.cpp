@@ -43,8 +43,11 @@ void printTable(const nlohmann::json& t, const std::string& indent) {
         if (!a["unit"].get<std::string>().empty()) detail += ", " + a["unit"].get<std::string>();
         if (a.contains("bounds")) detail += ", " + a["bounds"].get<std::string>();
         detail += a["required"].get<bool>() ? ", required" : ", default " + a["default"].get<std::string>();
-        std::cout << indent << std::left << std::setw(24) << a["name"].get<std::string>() << a["doc"].get<std::string>()
-                  << "\n" << indent << std::setw(24) << "" << "(" << detail << ")\n";
+        const std::string name = a["name"].get<std::string>();
+        std::cout << indent << std::left << std::setw(28) << name
+                  << (name.size() >= 28 ? "\n" + indent + std::string(28, ' ') : "")
+                  << a["doc"].get<std::string>() << "\n"
+                  << indent << std::setw(28) << "" << "(" << detail << ")\n";
     }
     for (const auto& c : t["children"]) {
         std::cout << indent << "<" << c["element"].get<std::string>() << "> (repeated): "
@@ -84,7 +87,7 @@ void addSchemaCommand(CLI::App& app) {
         }
         for (const auto& tag : tags) {
             std::cout << "<" << tag << ">  " << all[tag]["doc"].get<std::string>() << "\n"
-                      << "    name                    unique name (text, required)\n";
+                      << "    name                        unique name (text, required)\n";
             printTable(all[tag], "    ");
             std::cout << '\n';
         }

@@ -57,8 +57,11 @@ std::string formatNumbers(const double* x, int n) {
     std::string text;
     char buffer[40];
     for (int i = 0; i < n; ++i) {
-        // %.17g reads back to the same double
-        std::snprintf(buffer, sizeof buffer, "%.17g", x[i]);
+        // the shortest of %.15g, %.16g, %.17g that reads back to the same double
+        for (int digits = 15; digits <= 17; ++digits) {
+            std::snprintf(buffer, sizeof buffer, "%.*g", digits, x[i]);
+            if (std::strtod(buffer, nullptr) == x[i]) break;
+        }
         if (i) text += ' ';
         text += buffer;
     }

@@ -199,7 +199,9 @@ StudyRun HybridStudy::run(const SimTK::State& initial,
                 R(k, i) = spans[i][k] >= 0 ? geometry[i].momentArms[spans[i][k]] : 0.0;
         }
         for (int k = 0; k < nc; ++k) {
-            tau[k] = motionForces[p.coordinateU[k]];
+            // Simbody reports the motion's forces with the sign of constraint multipliers: the
+            // torque the joint must supply is their negative (checked on a pendulum's closed form)
+            tau[k] = -motionForces[p.coordinateU[k]];
             // what held muscle tensions already contribute, the muscles must still provide
             for (int i = 0; i < nm; ++i)
                 if (p.lagged[i]) tau[k] += R(k, i) * tensions[i].get(s);

@@ -196,7 +196,6 @@ struct IpoptLoadSharingSolver::Impl {
     int preparedSize = -1;  // n of the problem the application can re-optimize, or -1
     int warm = -1;          // current warm-start options: -1 unset, 0 cold, 1 warm
     int hessianConstant = -1;
-    int sameStructure = -1;
 };
 
 IpoptLoadSharingSolver::IpoptLoadSharingSolver(const IpoptLoadSharingOptions& options)
@@ -217,6 +216,7 @@ IpoptLoadSharingSolver::IpoptLoadSharingSolver(const IpoptLoadSharingOptions& op
     setOption(list, "mu_strategy", options.muStrategy);
     setOption(list, "linear_solver", options.linearSolver);
     setOption(list, "bound_relax_factor", options.boundRelaxFactor);
+    setOption(list, "min_refinement_steps", options.minRefinementSteps);
     for (const char* name : {"warm_start_bound_push", "warm_start_bound_frac",
                              "warm_start_slack_bound_push", "warm_start_slack_bound_frac",
                              "warm_start_mult_bound_push"})
@@ -257,17 +257,10 @@ void IpoptLoadSharingSolver::solve(const LoadSharingProblem& problem, LoadSharin
         setOption(list, "mu_init", warm ? impl.options.warmStartMuInit : 0.1);
         impl.warm = warm;
     }
-    // re-optimizing a problem of the same size may keep Ipopt's structures (and MUMPS's
-    // symbolic factorization); a first solve must not claim to
-    const bool reoptimize = impl.preparedSize == n;
-    const int sameStructure = reoptimize && impl.options.reuseStructure;
-    if (sameStructure != impl.sameStructure) {
-        setOption(list, "warm_start_same_structure", std::string(sameStructure ? "yes" : "no"));
-        impl.sameStructure = sameStructure;
-    }
-    // for p = 2 the Hessian is asked once a solve; not when the structure is kept, since Ipopt
-    // then keeps its cached constant Hessian from frame to frame
-    const int hessianConstant = problem.getExponent() == 2.0 && !sameStructure;
+    // for p = 2 the Hessian is asked once a solve. (Ipopt clears that cache at each solve only
+    // while warm_start_same_structure is "no", as here; with "yes" it would keep the first
+    // frame's Hessian.)
+    const int hessianConstant = problem.getExponent() == 2.0;
     if (hessianConstant != impl.hessianConstant) {
         setOption(list, "hessian_constant", std::string(hessianConstant ? "yes" : "no"));
         impl.hessianConstant = hessianConstant;
@@ -275,8 +268,8 @@ void IpoptLoadSharingSolver::solve(const LoadSharingProblem& problem, LoadSharin
 
     impl.tnlp->bind(problem, out, warm);
     const Ipopt::ApplicationReturnStatus code =
-        reoptimize ? impl.app->ReOptimizeTNLP(Ipopt::GetRawPtr(impl.tnlp))
-                   : impl.app->OptimizeTNLP(Ipopt::GetRawPtr(impl.tnlp));
+        impl.preparedSize == n ? impl.app->ReOptimizeTNLP(Ipopt::GetRawPtr(impl.tnlp))
+                               : impl.app->OptimizeTNLP(Ipopt::GetRawPtr(impl.tnlp));
     impl.preparedSize = algorithmRan(code) ? n : -1;
     const bool finalized = impl.tnlp->isFinalized();
     impl.tnlp->unbind();

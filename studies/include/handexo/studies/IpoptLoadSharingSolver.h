@@ -24,15 +24,16 @@ struct IpoptLoadSharingOptions {
     /// (x and bound multipliers, "warm_start_init_point"). Independently of this, the kept
     /// application is re-optimized ("ReOptimizeTNLP") whenever the size has not changed.
     bool warmStart = true;
-    /// Re-optimize with "warm_start_same_structure" (Ipopt keeps its vector spaces, scaling and
-    /// MUMPS's symbolic factorization from the first solve of this size; the Hessian is then
-    /// evaluated every iteration, since a cached constant one would go stale).
-    bool reuseStructure = true;
-    /// "mu_init" of a warm-started solve (a cold solve keeps Ipopt's 0.1).
-    double warmStartMuInit = 1e-6;
+    /// "mu_init" of a warm-started solve (a cold solve keeps Ipopt's 0.1). Starting at Ipopt's
+    /// mu_min from the last frame's point takes about 1.3 iterations a frame along a trajectory,
+    /// against 9 from Ipopt's warm-start defaults (mu_init 0.1, pushes 1e-3).
+    double warmStartMuInit = 1e-11;
     /// "warm_start_bound_push", "warm_start_bound_frac", "warm_start_slack_bound_push",
     /// "warm_start_slack_bound_frac" and "warm_start_mult_bound_push" of a warm-started solve.
-    double warmStartBoundPush = 1e-9;
+    double warmStartBoundPush = 1e-12;
+    /// "min_refinement_steps": Ipopt's default 1 costs one more MUMPS solve (about a third of an
+    /// iteration's time here) per iteration; Ipopt still refines when the residual asks for it.
+    int minRefinementSteps = 0;
     int printLevel = 0;      ///< "print_level" on the console (0: silent; the banner is never shown)
     std::string outputFile;  ///< if set, Ipopt also writes its log to this file
     int filePrintLevel = 5;  ///< print level of outputFile (5 names the Ipopt version and solver)

@@ -1,0 +1,137 @@
+// Controllers running inside a Simbody system.
+
+#include "handexo/controllers/Controller.h"
+
+#include <gtest/gtest.h>
+
+#include "handexo/controllers/Controllers.h"
+#include "handexo/core/Model.h"
+#include "handexo/core/SystemBuilder.h"
+#include "handexo/core/XmlModel.h"
+#include "handexo/devices/DeviceTypes.h"
+#include "handexo/devices/Motor.h"
+
+using namespace handexo;
+
+namespace {
+
+Registry registry() {
+    Registry r;
+    registerCoreTypes(r);
+    registerDeviceTypes(r);
+    registerControllerTypes(r);
+    return r;
+}
+
+// a gear of inertia I = 1e-4 kg m^2 (the motor and ring part at once) whose ring sits on a welded
+// "finger"; `ring` sets the bushing's constants, `controller` the controller element
+std::string rig(const std::string& ring, const std::string& controller) {
+    return "<handexo version=\"1\">\n"
+           "<Body name=\"part\" mass=\"0.01\" inertia=\"1e-4 1e-4 1e-4 0 0 0\"/>\n"
+           "<PinJoint name=\"pin\" parent=\"ground\" child=\"part\" coordinate=\"motor_angle\"/>\n"
+           "<Body name=\"finger\" mass=\"0.01\" inertia=\"1e-6 1e-6 1e-6 0 0 0\"/>\n"
+           "<WeldJoint name=\"w\" parent=\"ground\" child=\"finger\" location_in_parent=\"0.03 0 0\"/>\n"
+           "<Motor name=\"motor\" coordinate=\"motor_angle\"/>\n"
+           "<RingBushing name=\"ring\" ring_body=\"part\" finger_body=\"finger\" "
+           "ring_location=\"0.03 0 0\" " + ring + "/>\n"
+           "<LoadCell name=\"load_cell\" bushing=\"ring\"/>\n" + controller + "\n</handexo>\n";
+}
+
+const char* kNoRing = "stiffness=\"0 0 0\" damping=\"0 0 0\"";
+
+double runTo(const Model& model, SimTK::State s, double t) {
+    SimTK::RungeKuttaMersonIntegrator integrator(model.system());
+    integrator.setAccuracy(1e-10);
+    SimTK::TimeStepper stepper(model.system(), integrator);
+    stepper.initialize(s);
+    stepper.stepTo(t);
+    return integrator.getState().getQ()[0];
+}
+
+}  // namespace
+
+TEST(PDController, SingleInertiaFollowsTheClosedForm) {
+    const auto r = registry();
+    Model model(readModelString(rig(kNoRing, "<PDController name=\"pd\" ring_gear=\"motor_angle\" "
+                                              "gear_ratio=\"1\" kp=\"0.04\" kd=\"0.002\" "
+                                              "target_angle=\"0.5\"/>"),
+                                r),
+                r);
+    // I q'' + kd q' + kp q = kp q_d: underdamped, w0 = 20 rad/s, zeta = 0.5
+    const double I = 1e-4, kp = 0.04, kd = 0.002, qd = 0.5;
+    const double w0 = std::sqrt(kp / I), zeta = kd / (2 * std::sqrt(kp * I));
+    const double wd = w0 * std::sqrt(1 - zeta * zeta);
+    for (double t : {0.05, 0.1, 0.3}) {
+        const double expected =
+            qd * (1 - std::exp(-zeta * w0 * t) *
+                          (std::cos(wd * t) + zeta / std::sqrt(1 - zeta * zeta) * std::sin(wd * t)));
+        EXPECT_NEAR(runTo(model, model.initialState(), t), expected, 1e-7) << "t = " << t;
+    }
+}
+
+TEST(PDController, ParametersAreStateValues) {
+    const auto r = registry();
+    Model model(readModelString(rig(kNoRing, "<PDController name=\"pd\" ring_gear=\"motor_angle\" "
+                                              "gear_ratio=\"1\" kp=\"0.04\" target_angle=\"0.5\"/>"),
+                                r),
+                r);
+    const auto pd = model.findComponentAs<Controller>("pd")->bind(model);
+    SimTK::State s = model.initialState();
+    pd.setParameter(s, "kp", 0);
+    EXPECT_EQ(pd.getParameter(s, "kp"), 0);
+    EXPECT_NEAR(runTo(model, s, 0.2), 0, 1e-12);  // no gain, nothing moves
+    EXPECT_THROW(pd.setParameter(s, "m", 1), InputError);
+}
+
+TEST(AdmittanceController, WithTheRingForceOffNothingMoves) {
+    const auto r = registry();
+    Model model(readModelString(rig(kNoRing, "<AdmittanceController name=\"adm\" "
+                                              "ring_gear=\"motor_angle\" gear_ratio=\"1\" m=\"0.01\" "
+                                              "c=\"0.01\" kp=\"1\"/>"),
+                                r),
+                r);
+    EXPECT_NEAR(runTo(model, model.initialState(), 0.5), 0, 1e-12);
+}
+
+TEST(AdmittanceController, AHugeMassHoldsTheStartingAngle) {
+    const auto r = registry();
+    // the ring pulls (a deflected finger would), but the virtual point barely moves
+    Model model(readModelString(rig("", "<AdmittanceController name=\"adm\" ring_gear=\"motor_angle\" "
+                                        "gear_ratio=\"1\" m=\"1e9\" c=\"0\" kp=\"1\"/>"),
+                                r),
+                r);
+    SimTK::State s = model.initialState();
+    s.updU()[0] = 0.5;  // a push; the bushing then drags the finger's ring back, the PD holds
+    SimTK::RungeKuttaMersonIntegrator integrator(model.system());
+    integrator.setAccuracy(1e-9);
+    SimTK::TimeStepper stepper(model.system(), integrator);
+    stepper.initialize(s);
+    stepper.stepTo(0.3);
+    const auto report = model.findComponentAs<Controller>("adm")->bind(model).calcReport(integrator.getState());
+    EXPECT_NEAR(report.desiredAngle, 0, 1e-9);
+}
+
+TEST(PDController, SampledLoopHoldsTheTorqueBetweenSamples) {
+    const auto r = registry();
+    Model model(readModelString(rig(kNoRing, "<PDController name=\"pd\" ring_gear=\"motor_angle\" "
+                                              "gear_ratio=\"1\" kp=\"0.04\" target_angle=\"0.5\" "
+                                              "sample_rate=\"155\"/>"),
+                                r),
+                r);
+    const auto motor = model.findComponentAs<Motor>("motor")->bind(model);
+    SimTK::RungeKuttaMersonIntegrator integrator(model.system());
+    integrator.setAccuracy(1e-9);
+    SimTK::TimeStepper stepper(model.system(), integrator);
+    stepper.initialize(model.initialState());
+    // two instants inside one sample period see the same torque; a later sample a new one
+    stepper.stepTo(1.2 / 155);
+    const double a = motor.calcTorques(integrator.getState()).applied;
+    stepper.stepTo(1.8 / 155);
+    const double b = motor.calcTorques(integrator.getState()).applied;
+    stepper.stepTo(2.5 / 155);
+    const double c = motor.calcTorques(integrator.getState()).applied;
+    EXPECT_DOUBLE_EQ(a, b);
+    EXPECT_NE(b, c);
+    // the held torque is the PD law at the last sample's angle
+    EXPECT_LT(c, 0.04 * 0.5);
+}
