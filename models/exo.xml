@@ -12,19 +12,22 @@
      i.e. E is H turned -90 deg about z_H. The gear axes are E's y, parallel to the index MCP
      flexion axis within 4 deg; gravity (-x_H = -y_E) acts along them, as in the paper.
 
-     GEOMETRY [E]. The paper gives no dimensions. The index gear axis sits 10 mm proximal of the
-     MCP centre and 20 mm dorsal of the proximal phalanx's axis (on the back of the hand); with the
-     index ring 20 mm distal of the MCP on that axis (hand_exo.xml), a 25 deg MCP flexion turns the
-     index part by about 14 deg, as the paper's Fig. 7 shows. Gear pitch radius 6 mm: the motor gear
-     is 12 mm proximal of the index gear, the thumb gear 12 mm palmar of it. The base frame's origin
-     is midway between the motor and index gears. Ring positions and the motor's damping are the
-     calibration parameters of the study (models/README.md). -->
+     GEOMETRY [E]. The paper gives no dimensions. The index gear axis sits 24 mm proximal of the
+     index MCP centre and 16 mm dorsal of the proximal phalanx's axis (over the second metacarpal,
+     on the back of the hand), chosen from the 2D kinematics of a ring tied to the finger: of the
+     axis positions at least 16 mm dorsal, it is one that turns the index part by 13-14 deg for
+     25 deg of MCP flexion (the paper's Fig. 7) with the least sliding of the finger in its ring
+     (2.5 mm); a position 10 mm proximal and 20 mm dorsal gave the same angle with 4.2 mm of
+     sliding and a 2.4 N passive ring force. Gear pitch radius 6 mm: the motor gear is 12 mm
+     proximal of the index gear, the thumb gear 12 mm palmar of it. The base frame's origin is
+     midway between the motor and index gears. The ring positions and the motor's damping are
+     the calibration parameters of the study (models/README.md). -->
 <handexo version="1">
   <!-- Base, Table 1 [C]: 0.122 kg; MOI 6.62e-1, 8.39e-1, 6.94e-1 kg cm^2 about its centre of
        mass [C], taken at the base origin [E]. Welded to the back of the hand. -->
   <Body name="exo_base" mass="0.122" inertia="6.62e-5 8.39e-5 6.94e-5 0 0 0"/>
   <WeldJoint name="exo_mount" parent="hand" child="exo_base"
-             location_in_parent="0.00174 -0.00905 0.02159" orientation_in_parent_deg="0 0 -90"/>
+             location_in_parent="-0.000733 0.003803 0.015262" orientation_in_parent_deg="0 0 -90"/>
 
   <!-- Motor (top) gear with the servo horn [E]: 5 g disc of 6 mm radius. The servo's rotor
        inertia reflected through its 353.5:1 gearbox is not modelled (the paper's passive mode
@@ -36,7 +39,7 @@
 
   <!-- Index part with its gear and ring, Table 1 [C]: 29.5 g; MOI 6.11e-2, 5.56e-1, 5.58e-1
        kg cm^2. Frame origin on the gear axis; centre of mass midway to the ring [E]. -->
-  <Body name="index_part" mass="0.0295" center_of_mass="0.0162 0.0026 -0.0073"
+  <Body name="index_part" mass="0.0295" center_of_mass="0.0290 0.0050 -0.0030"
         inertia="6.11e-6 5.56e-5 5.58e-5 0 0 0"/>
   <PinJoint name="index_gear_pin" parent="exo_base" child="index_part" axis="0 -1 0"
             location_in_parent="0.006 0 0" coordinate="index_gear_angle"
@@ -44,7 +47,7 @@
 
   <!-- Thumb part with its gear and ring, Table 1 [C]: 6.4 g; MOI 9.2e-3, 6.51e-2, 6.43e-2
        kg cm^2. Centre of mass midway to the thumb ring [E]. -->
-  <Body name="thumb_part" mass="0.0064" center_of_mass="-0.0003 0.0148 -0.0226"
+  <Body name="thumb_part" mass="0.0064" center_of_mass="0.0062 0.0160 -0.0194"
         inertia="9.2e-7 6.51e-6 6.43e-6 0 0 0"/>
   <PinJoint name="thumb_gear_pin" parent="exo_base" child="thumb_part" axis="0 -1 0"
             location_in_parent="0.006 0 -0.012" coordinate="thumb_gear_angle"
@@ -59,8 +62,9 @@
     <Mesh driver="index_gear_angle" driven="thumb_gear_angle" ratio="-1"/>
   </GearTrain>
 
-  <!-- The servo: stall torque 4.1 N m at 12 V [C, XM430-W350]; damping and friction of the
-       passive mode are calibrated (models/README.md). -->
-  <Motor name="motor" coordinate="motor_angle" torque_limit="4.1" damping="0.01"
+  <!-- The servo: stall torque 4.1 N m at 12 V [C, XM430-W350]. Its damping when back-driven
+       is calibrated so that the passive run's peak ring force is 1.44 N, slightly under the
+       paper's 1.45 N (models/README.md); no Coulomb friction. -->
+  <Motor name="motor" coordinate="motor_angle" torque_limit="4.1" damping="0.093"
          coulomb_friction="0"/>
 </handexo>

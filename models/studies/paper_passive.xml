@@ -6,8 +6,10 @@
 <handexo version="1">
   <include file="../hand_exo.xml"/>
 
-  <Study name="study" duration="1.5" report_interval="0.001" integrator="rk_merson"
-         accuracy="1e-4"/>
+  <!-- semi-explicit Euler (2nd order, error-controlled) at 1e-3 matches an RK-Merson run at 1e-8
+       to 0.1% in peak ring force and 0.001 deg in motor angle, 4x faster (models/README.md) -->
+  <Study name="study" duration="1.5" report_interval="0.001" integrator="semi_explicit_euler2"
+         accuracy="1e-3"/>
 
   <!-- the ID joints: a raised cosine (smooth, symmetric) for the MCP, the others held -->
   <PrescribedCoordinate name="mcp_motion" coordinate="mcp_flexion" shape="raised_cosine"
