@@ -7,6 +7,7 @@
 #include "handexo/core/Model.h"
 #include "handexo/core/PinJoint.h"
 #include "handexo/core/SystemBuilder.h"
+#include "LinearCoupling.h"
 #include "handexo/core/TwoAxisJoint.h"
 
 namespace handexo {
@@ -19,6 +20,9 @@ std::shared_ptr<const AttributeTable> GearTrain::attributes() {
     auto t = AttributeTable::forRecord<GearTrainSpec>();
     t->text("device", &GearTrainSpec::device)
         .doc("device name for the summary key independent_dofs_<device>");
+    t->text("form", &GearTrainSpec::form).choices({"coupler", "linear"})
+        .doc("coupler: Simbody's CoordinateCoupler; linear: the same equation as a direct "
+             "Constraint::Custom (cheaper per realize)");
     t->children("Mesh", &GearTrainSpec::meshes, mesh, "one pair of meshing gears");
     return t;
 }
@@ -75,6 +79,13 @@ void GearTrain::addToSystem(SystemBuilder& builder) const {
     for (const auto& m : spec().meshes) {
         const CoordinateInfo& driver = builder.coordinate(m.driver);
         const CoordinateInfo& driven = builder.coordinate(m.driven);
+        if (spec().form == "linear") {
+            SimTK::Constraint::Custom coupling(new LinearCoupling(
+                builder.matter(), builder.matter().getMobilizedBody(driver.body), driver.qInMobilizer,
+                builder.matter().getMobilizedBody(driven.body), driven.qInMobilizer, m.ratio));
+            builder.addConstraint(name(), coupling.getConstraintIndex());
+            continue;
+        }
         // f(q_driver, q_driven) = ratio * q_driver - q_driven = 0
         SimTK::Vector coefficients(3);
         coefficients[0] = m.ratio;

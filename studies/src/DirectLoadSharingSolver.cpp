@@ -50,7 +50,7 @@ void DirectLoadSharingSolver::solve(const LoadSharingProblem& problem, LoadShari
 
     start(problem, out);
     LoadSharingStatus status = LoadSharingStatus::MaxIterations;
-    std::string message = "direct: active-set iteration limit reached";
+    const char* message = "direct: active-set iteration limit reached";
     int solves = 0;
     const bool finite = m_hessian.allFinite() && m_linear.allFinite();
     if (!finite) {

@@ -179,12 +179,24 @@ StudyRun HybridStudy::run(const SimTK::State& initial,
     Eigen::VectorXd fmax(nm), passive(nm), tau(nc);
     int failures = 0;
     auto lastReport = std::chrono::steady_clock::now();
+    // where the time goes: integration, inverse dynamics, muscles + load sharing, recording
+    using Clock = std::chrono::steady_clock;
+    double integrationTime = 0, inverseTime = 0, sharingTime = 0, recordTime = 0;
+    auto lap = [](Clock::time_point& since) {
+        const Clock::time_point now = Clock::now();
+        const double seconds = std::chrono::duration<double>(now - since).count();
+        since = now;
+        return seconds;
+    };
     for (int frame = 0; frame < frames; ++frame) {
         const double t = frame * settings.report_interval;
+        Clock::time_point clock = Clock::now();
         if (frame > 0) stepper.stepTo(t);
+        integrationTime += lap(clock);
         const SimTK::State& s = integrator->getState();
         model.system().realize(s, SimTK::Stage::Acceleration);
         model.matter().findMotionForces(s, motionForces);
+        inverseTime += lap(clock);
 
         // muscles at this state
         for (int i = 0; i < nm; ++i) {
@@ -212,6 +224,7 @@ StudyRun HybridStudy::run(const SimTK::State& initial,
         problem.setTorques(tau);
         solver->solve(problem, result);
         if (!result.isSolved()) ++failures;
+        sharingTime += lap(clock);
 
         // the row
         const MotorTorques torques = motor.calcTorques(s);
@@ -249,6 +262,7 @@ StudyRun HybridStudy::run(const SimTK::State& initial,
             changed = true;
         }
         if (changed) integrator->reinitialize(SimTK::Stage::Dynamics, false);
+        recordTime += lap(clock);
 
         if (progress) {
             const auto now = std::chrono::steady_clock::now();
@@ -270,6 +284,12 @@ StudyRun HybridStudy::run(const SimTK::State& initial,
     inputs.wallTime =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
     run.summary = summarizeRun(run.table, inputs);
+    run.summary["timing"] = {{"integration_s", integrationTime},
+                             {"inverse_dynamics_s", inverseTime},
+                             {"muscles_and_load_sharing_s", sharingTime},
+                             {"recording_s", recordTime},
+                             {"integrator_steps", integrator->getNumStepsTaken()},
+                             {"realizations", integrator->getNumRealizations()}};
     // the parameters this run used, as the State holds them
     nlohmann::json& parameters = run.summary["parameters"];
     parameters["controller"] = p.controller->typeName();

@@ -135,8 +135,13 @@ double LoadSharingProblem::calcObjective(const Eigen::Ref<const Eigen::VectorXd>
     checkActivations(a);
     double sum = 0.0;
     for (Eigen::Index i = 0; i < a.size(); ++i) sum += effort(a[i], m_exponent);
-    const Eigen::VectorXd c = m_target - m_activeMoments * a;
-    return sum + m_weight * c.squaredNorm();
+    // row by row, so that a frame's evaluation allocates nothing
+    double squares = 0.0;
+    for (Eigen::Index k = 0; k < m_target.size(); ++k) {
+        const double c = m_target[k] - m_activeMoments.row(k).dot(a);
+        squares += c * c;
+    }
+    return sum + m_weight * squares;
 }
 
 void LoadSharingProblem::calcResidual(const Eigen::Ref<const Eigen::VectorXd>& a,
@@ -164,10 +169,12 @@ void LoadSharingProblem::calcGradient(const Eigen::Ref<const Eigen::VectorXd>& a
                                       Eigen::Ref<Eigen::VectorXd> gradient) const {
     checkActivations(a);
     checkSize("gradient", gradient.size(), m_maxForces.size(), "muscle");
-    // effort slope, then -2 w M^T C
+    // effort slope, then -2 w M^T C one coordinate at a time
     for (Eigen::Index i = 0; i < a.size(); ++i) gradient[i] = effortSlope(a[i], m_exponent);
-    const Eigen::VectorXd c = m_target - m_activeMoments * a;
-    gradient.noalias() -= (2.0 * m_weight) * (m_activeMoments.transpose() * c);
+    for (Eigen::Index k = 0; k < m_target.size(); ++k) {
+        const double c = m_target[k] - m_activeMoments.row(k).dot(a);
+        gradient.noalias() -= (2.0 * m_weight * c) * m_activeMoments.row(k).transpose();
+    }
 }
 
 Eigen::VectorXd LoadSharingProblem::calcGradient(const Eigen::Ref<const Eigen::VectorXd>& a) const {
@@ -182,9 +189,13 @@ void LoadSharingProblem::calcHessian(const Eigen::Ref<const Eigen::VectorXd>& a,
     const Eigen::Index n = m_maxForces.size();
     if (hessian.rows() != n || hessian.cols() != n)
         fail("hessian must be " + std::to_string(n) + " x " + std::to_string(n));
-    // 2 w M^T M, then the effort curvature on the diagonal
-    hessian.noalias() = (2.0 * m_weight) * (m_activeMoments.transpose() * m_activeMoments);
-    for (Eigen::Index i = 0; i < n; ++i) hessian(i, i) += effortCurvature(a[i], m_exponent);
+    // 2 w M^T M (one triangle, mirrored), then the effort curvature on the diagonal
+    for (Eigen::Index j = 0; j < n; ++j) {
+        for (Eigen::Index i = j; i < n; ++i)
+            hessian(i, j) = 2.0 * m_weight * m_activeMoments.col(i).dot(m_activeMoments.col(j));
+        for (Eigen::Index i = 0; i < j; ++i) hessian(i, j) = hessian(j, i);
+        hessian(j, j) += effortCurvature(a[j], m_exponent);
+    }
 }
 
 Eigen::MatrixXd LoadSharingProblem::calcHessian(const Eigen::Ref<const Eigen::VectorXd>& a) const {

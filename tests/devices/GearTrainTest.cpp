@@ -83,3 +83,28 @@ TEST(GearTrain, ReportsCoordinatesNoJointHas) {
               "g.xml:5: error: GearTrain 'gears': Mesh names coordinate 'qb', which no joint of "
               "the model has");
 }
+
+TEST(GearTrain, LinearFormMovesExactlyAsTheCoordinateCoupler) {
+    const auto r = test::deviceRegistry();
+    std::string linearXml = test::threeGears();
+    linearXml.replace(linearXml.find("<GearTrain name=\"gears\">"), 24,
+                      "<GearTrain name=\"gears\" form=\"linear\">");
+    Model coupler(readModelString(test::threeGears(), r), r);
+    Model linear(readModelString(linearXml, r), r);
+    std::vector<double> end;
+    for (const Model* m : {&coupler, &linear}) {
+        SimTK::State s = m->initialState();
+        s.updU()[m->built().uIndex(s, "motor_angle")] = 1.0;
+        s.updU()[m->built().uIndex(s, "index_angle")] = -1.0;
+        s.updU()[m->built().uIndex(s, "thumb_angle")] = 1.0;
+        SimTK::RungeKuttaMersonIntegrator integrator(m->system());
+        integrator.setAccuracy(1e-10);
+        SimTK::TimeStepper stepper(m->system(), integrator);
+        stepper.initialize(s);
+        stepper.stepTo(0.5);
+        for (int i = 0; i < 3; ++i) end.push_back(integrator.getState().getQ()[i]);
+    }
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(end[i], end[3 + i], 1e-9) << i;
+    EXPECT_GT(std::abs(end[0]), 0.1);
+    EXPECT_EQ(summarizeModel(linear)["independent_dofs_exoskeleton"], 1);
+}

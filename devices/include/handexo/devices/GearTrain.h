@@ -19,6 +19,9 @@ struct GearMesh : Record {
 struct GearTrainSpec : SpecOf<GearTrainSpec> {
     static constexpr const char* kTypeName = "GearTrain";
     std::string device = "exoskeleton";  ///< name used in the summary key independent_dofs_<device>
+    /// "coupler": Simbody Constraint::CoordinateCoupler with a linear Function; "linear": the same
+    /// equation q_driven - ratio q_driver = 0 as a direct Constraint::Custom (fewer operations)
+    std::string form = "coupler";
     std::vector<GearMesh> meshes;
 };
 
