@@ -68,6 +68,6 @@
   <!-- The servo: stall torque 4.1 N m at 12 V [C, XM430-W350]. Its damping when back-driven
        is calibrated so that the passive run's peak ring force is 1.44 N, slightly under the
        paper's 1.45 N (models/README.md); no Coulomb friction. -->
-  <Motor name="motor" coordinate="motor_angle" torque_limit="4.1" damping="0.093"
+  <Motor name="motor" coordinate="motor_angle" torque_limit="4.1" damping="0.104"
          coulomb_friction="0"/>
 </handexo>

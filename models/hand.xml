@@ -130,5 +130,17 @@
        long, section 1.3). -->
   <Marker name="thumb_tip" body="thumb_distal" location="0.0081 -0.0150 -0.0058"/>
 
+  <!-- ==== passive thumb joints [E] ==========================================================
+       The thumb is passive in the paper's study, moved by its ring and the FDI ulnar head. A
+       thumb chain with no joint viscoelasticity swings undamped and puts ~10 Hz ripples into the
+       index ring force; real joints are damped. No value for the thumb was found in the
+       reference; each thumb coordinate gets a damping c that makes the time constant I/c of the
+       segments it carries about 5 ms (I about 4e-5, 5.5e-6 and 3.5e-7 kg m^2 about the CMC, MCP
+       and IP), and no stiffness, so the resting pose is not biased. -->
+  <CoordinateSpringDamper name="cmc_flexion_passive" coordinate="cmc_flexion" damping="0.005"/>
+  <CoordinateSpringDamper name="cmc_abduction_passive" coordinate="cmc_abduction" damping="0.005"/>
+  <CoordinateSpringDamper name="thumb_mcp_passive" coordinate="thumb_mcp_flexion" damping="0.001"/>
+  <CoordinateSpringDamper name="thumb_ip_passive" coordinate="thumb_ip_flexion" damping="0.0001"/>
+
   <include file="hand_muscles.xml"/>
 </handexo>

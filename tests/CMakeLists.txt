@@ -9,7 +9,9 @@ function(handexo_add_test_suite library)
     set(target handexo_${library}_tests)
     add_executable(${target} ${sources})
     target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
-    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    # tests may reach a library's private headers (src/) to test its internal functions
+    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+        ${PROJECT_SOURCE_DIR}/${library}/src)
     target_compile_options(${target} PRIVATE ${HANDEXO_WARNINGS})
     target_compile_definitions(${target} PRIVATE
         HANDEXO_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"

@@ -1,4 +1,5 @@
 #include "handexo/core/Body.h"
+#include "handexo/core/CoordinateSpringDamper.h"
 #include "handexo/core/Gravity.h"
 #include "handexo/core/Marker.h"
 #include "handexo/core/PinJoint.h"
@@ -16,6 +17,8 @@ void registerCoreTypes(Registry& r) {
                                           TwoAxisJoint::attributes());
     r.add<MarkerSpec, Marker>("named point fixed on a body", Marker::attributes());
     r.add<GravitySpec, Gravity>("uniform gravity", Gravity::attributes());
+    r.add<CoordinateSpringDamperSpec, CoordinateSpringDamper>(
+        "passive joint stiffness and damping on a coordinate", CoordinateSpringDamper::attributes());
 }
 
 }  // namespace handexo

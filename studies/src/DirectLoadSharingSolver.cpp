@@ -44,9 +44,9 @@ void DirectLoadSharingSolver::solve(const LoadSharingProblem& problem, LoadShari
     const bool fixed = m_upper <= m_lower;
 
     // multipliers more negative than rounding can explain release their bound
-    const double tolerance = 64.0 * std::numeric_limits<double>::epsilon() *
-                             std::max({1.0, m_linear.lpNorm<Eigen::Infinity>(),
-                                       m_hessian.lpNorm<Eigen::Infinity>()});
+    const double tolerance =
+        64.0 * std::numeric_limits<double>::epsilon() *
+        std::max({1.0, m_linear.lpNorm<Eigen::Infinity>(), m_hessian.lpNorm<Eigen::Infinity>()});
 
     start(problem, out);
     LoadSharingStatus status = LoadSharingStatus::MaxIterations;
@@ -146,8 +146,10 @@ void DirectLoadSharingSolver::start(const LoadSharingProblem& problem,
         m_a = -m_linear;
         if (llt.info() == Eigen::Success) llt.solveInPlace(m_a);
         for (int i = 0; i < n; ++i) {
-            if (!(m_a[i] > m_lower)) m_a[i] = m_lower, m_bound[i] = -1;
-            else if (m_a[i] >= m_upper) m_a[i] = m_upper, m_bound[i] = 1;
+            if (!(m_a[i] > m_lower))
+                m_a[i] = m_lower, m_bound[i] = -1;
+            else if (m_a[i] >= m_upper)
+                m_a[i] = m_upper, m_bound[i] = 1;
         }
     }
     m_free.clear();

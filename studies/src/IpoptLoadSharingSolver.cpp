@@ -1,11 +1,11 @@
 #include "handexo/studies/IpoptLoadSharingSolver.h"
 
-#include <IpIpoptApplication.hpp>
-#include <IpIpoptData.hpp>
-#include <IpTNLP.hpp>
 #include <IpoptConfig.h>
 #include <dlfcn.h>
 
+#include <IpIpoptApplication.hpp>
+#include <IpIpoptData.hpp>
+#include <IpTNLP.hpp>
 #include <algorithm>
 #include <limits>
 #include <stdexcept>
@@ -22,35 +22,58 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // the name of an Ipopt return code, as IpReturnCodes_inc.h spells it
 const char* codeName(Ipopt::ApplicationReturnStatus status) {
     switch (status) {
-        case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
-        case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
-        case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
-        case Ipopt::Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
-        case Ipopt::Diverging_Iterates: return "Diverging_Iterates";
-        case Ipopt::User_Requested_Stop: return "User_Requested_Stop";
-        case Ipopt::Feasible_Point_Found: return "Feasible_Point_Found";
-        case Ipopt::Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
-        case Ipopt::Restoration_Failed: return "Restoration_Failed";
-        case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
-        case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
-        case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
-        case Ipopt::Invalid_Problem_Definition: return "Invalid_Problem_Definition";
-        case Ipopt::Invalid_Option: return "Invalid_Option";
-        case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected";
-        case Ipopt::Unrecoverable_Exception: return "Unrecoverable_Exception";
-        case Ipopt::NonIpopt_Exception_Thrown: return "NonIpopt_Exception_Thrown";
-        case Ipopt::Insufficient_Memory: return "Insufficient_Memory";
-        case Ipopt::Internal_Error: return "Internal_Error";
+        case Ipopt::Solve_Succeeded:
+            return "Solve_Succeeded";
+        case Ipopt::Solved_To_Acceptable_Level:
+            return "Solved_To_Acceptable_Level";
+        case Ipopt::Infeasible_Problem_Detected:
+            return "Infeasible_Problem_Detected";
+        case Ipopt::Search_Direction_Becomes_Too_Small:
+            return "Search_Direction_Becomes_Too_Small";
+        case Ipopt::Diverging_Iterates:
+            return "Diverging_Iterates";
+        case Ipopt::User_Requested_Stop:
+            return "User_Requested_Stop";
+        case Ipopt::Feasible_Point_Found:
+            return "Feasible_Point_Found";
+        case Ipopt::Maximum_Iterations_Exceeded:
+            return "Maximum_Iterations_Exceeded";
+        case Ipopt::Restoration_Failed:
+            return "Restoration_Failed";
+        case Ipopt::Error_In_Step_Computation:
+            return "Error_In_Step_Computation";
+        case Ipopt::Maximum_CpuTime_Exceeded:
+            return "Maximum_CpuTime_Exceeded";
+        case Ipopt::Not_Enough_Degrees_Of_Freedom:
+            return "Not_Enough_Degrees_Of_Freedom";
+        case Ipopt::Invalid_Problem_Definition:
+            return "Invalid_Problem_Definition";
+        case Ipopt::Invalid_Option:
+            return "Invalid_Option";
+        case Ipopt::Invalid_Number_Detected:
+            return "Invalid_Number_Detected";
+        case Ipopt::Unrecoverable_Exception:
+            return "Unrecoverable_Exception";
+        case Ipopt::NonIpopt_Exception_Thrown:
+            return "NonIpopt_Exception_Thrown";
+        case Ipopt::Insufficient_Memory:
+            return "Insufficient_Memory";
+        case Ipopt::Internal_Error:
+            return "Internal_Error";
     }
     return "unknown Ipopt return code";
 }
 
 LoadSharingStatus toStatus(Ipopt::ApplicationReturnStatus status) {
     switch (status) {
-        case Ipopt::Solve_Succeeded: return LoadSharingStatus::Solved;
-        case Ipopt::Solved_To_Acceptable_Level: return LoadSharingStatus::SolvedToAcceptableLevel;
-        case Ipopt::Maximum_Iterations_Exceeded: return LoadSharingStatus::MaxIterations;
-        default: return LoadSharingStatus::Failed;
+        case Ipopt::Solve_Succeeded:
+            return LoadSharingStatus::Solved;
+        case Ipopt::Solved_To_Acceptable_Level:
+            return LoadSharingStatus::SolvedToAcceptableLevel;
+        case Ipopt::Maximum_Iterations_Exceeded:
+            return LoadSharingStatus::MaxIterations;
+        default:
+            return LoadSharingStatus::Failed;
     }
 }
 
@@ -63,8 +86,10 @@ bool algorithmRan(Ipopt::ApplicationReturnStatus status) {
         case Ipopt::Unrecoverable_Exception:
         case Ipopt::NonIpopt_Exception_Thrown:
         case Ipopt::Insufficient_Memory:
-        case Ipopt::Internal_Error: return false;
-        default: return true;
+        case Ipopt::Internal_Error:
+            return false;
+        default:
+            return true;
     }
 }
 
@@ -134,8 +159,8 @@ public:
         return true;
     }
 
-    bool eval_h(Index n, const Number* x, bool, Number objFactor, Index, const Number*, bool,
-                Index, Index* rows, Index* cols, Number* values) override {
+    bool eval_h(Index n, const Number* x, bool, Number objFactor, Index, const Number*, bool, Index,
+                Index* rows, Index* cols, Number* values) override {
         // dense lower triangle, row by row
         if (!values) {
             Index k = 0;
@@ -151,14 +176,13 @@ public:
     }
 
     void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number* zL,
-                           const Number* zU, Index, const Number*, const Number*, Number f,
+                           const Number* zU, Index, const Number*, const Number*, Number,
                            const Ipopt::IpoptData* data,
                            Ipopt::IpoptCalculatedQuantities*) override {
         LoadSharingResult& out = *m_out;
         out.activations = Eigen::Map<const Eigen::VectorXd>(x, n);
         out.lowerBoundMultipliers = Eigen::Map<const Eigen::VectorXd>(zL, n);
         out.upperBoundMultipliers = Eigen::Map<const Eigen::VectorXd>(zU, n);
-        out.objective = f;  // at Ipopt's relaxed bounds; recomputed at the projected x
         out.iterations = data ? data->iter_count() : 0;
         m_finalized = true;
     }
@@ -173,18 +197,18 @@ private:
 
 void setOption(Ipopt::OptionsList& list, const std::string& name, const std::string& value) {
     if (!list.SetStringValue(name, value))
-        throw std::invalid_argument("IpoptLoadSharingSolver: Ipopt rejects option " + name +
-                                    " = " + value);
+        throw std::invalid_argument("IpoptLoadSharingSolver: Ipopt rejects option " + name + " = " +
+                                    value);
 }
 void setOption(Ipopt::OptionsList& list, const std::string& name, double value) {
     if (!list.SetNumericValue(name, value))
-        throw std::invalid_argument("IpoptLoadSharingSolver: Ipopt rejects option " + name +
-                                    " = " + std::to_string(value));
+        throw std::invalid_argument("IpoptLoadSharingSolver: Ipopt rejects option " + name + " = " +
+                                    std::to_string(value));
 }
 void setOption(Ipopt::OptionsList& list, const std::string& name, int value) {
     if (!list.SetIntegerValue(name, value))
-        throw std::invalid_argument("IpoptLoadSharingSolver: Ipopt rejects option " + name +
-                                    " = " + std::to_string(value));
+        throw std::invalid_argument("IpoptLoadSharingSolver: Ipopt rejects option " + name + " = " +
+                                    std::to_string(value));
 }
 
 }  // namespace
@@ -217,9 +241,9 @@ IpoptLoadSharingSolver::IpoptLoadSharingSolver(const IpoptLoadSharingOptions& op
     setOption(list, "linear_solver", options.linearSolver);
     setOption(list, "bound_relax_factor", options.boundRelaxFactor);
     setOption(list, "min_refinement_steps", options.minRefinementSteps);
-    for (const char* name : {"warm_start_bound_push", "warm_start_bound_frac",
-                             "warm_start_slack_bound_push", "warm_start_slack_bound_frac",
-                             "warm_start_mult_bound_push"})
+    for (const char* name :
+         {"warm_start_bound_push", "warm_start_bound_frac", "warm_start_slack_bound_push",
+          "warm_start_slack_bound_frac", "warm_start_mult_bound_push"})
         setOption(list, name, options.warmStartBoundPush);
     for (const auto& [name, value] : options.stringOptions) setOption(list, name, value);
     for (const auto& [name, value] : options.numericOptions) setOption(list, name, value);
@@ -280,19 +304,21 @@ void IpoptLoadSharingSolver::solve(const LoadSharingProblem& problem, LoadSharin
     out.solver = "ipopt";
     if (!finalized) {
         out.iterations = 0;
-        out.objective = kNaN;
         out.activations.setConstant(n, kNaN);
         out.lowerBoundMultipliers.setConstant(n, kNaN);
         out.upperBoundMultipliers.setConstant(n, kNaN);
     }
-    if (finalized) out.objective = problem.calcObjective(out.activations);
+    // J at the reported x (Ipopt's own value belongs to its possibly relaxed bounds)
+    out.objective = finalized ? problem.calcObjective(out.activations) : kNaN;
     out.forces.resize(n);
     problem.calcForces(out.activations, out.forces);
     out.residual.resize(problem.getNumCoordinates());
     problem.calcResidual(out.activations, out.residual);
 }
 
-std::string IpoptLoadSharingSolver::getHeaderVersion() { return IPOPT_VERSION; }
+std::string IpoptLoadSharingSolver::getHeaderVersion() {
+    return IPOPT_VERSION;
+}
 
 std::string IpoptLoadSharingSolver::findLibraryPath() const {
     // the vtable pointer of the application lives in the library that constructed it

@@ -33,7 +33,9 @@ void checkFinite(const char* field, const Eigen::VectorXd& v, const char* unit) 
 }
 
 // |x|^p and its first two derivatives, with the paper's p = 2 done without pow
-double effort(double x, double p) { return p == 2.0 ? x * x : std::pow(std::abs(x), p); }
+double effort(double x, double p) {
+    return p == 2.0 ? x * x : std::pow(std::abs(x), p);
+}
 double effortSlope(double x, double p) {
     if (p == 2.0) return 2.0 * x;
     const double s = p * std::pow(std::abs(x), p - 1.0);
@@ -116,7 +118,8 @@ void LoadSharingProblem::setResidualWeight(double w) {
 }
 
 void LoadSharingProblem::setMinActivation(double aMin) {
-    if (!(aMin >= 0.0 && aMin <= 1.0)) fail("minActivation must be in [0, 1] (got " + str(aMin) + ")");
+    if (!(aMin >= 0.0 && aMin <= 1.0))
+        fail("minActivation must be in [0, 1] (got " + str(aMin) + ")");
     m_minActivation = aMin;
 }
 

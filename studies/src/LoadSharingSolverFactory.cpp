@@ -27,7 +27,9 @@ private:
 
 }  // namespace
 
-std::vector<std::string> getLoadSharingSolverNames() { return {"auto", "direct", "ipopt"}; }
+std::vector<std::string> getLoadSharingSolverNames() {
+    return {"auto", "direct", "ipopt"};
+}
 
 std::unique_ptr<LoadSharingSolver> makeLoadSharingSolver(const std::string& name,
                                                          const LoadSharingSolverOptions& options) {
@@ -37,8 +39,8 @@ std::unique_ptr<LoadSharingSolver> makeLoadSharingSolver(const std::string& name
     std::string choices;
     for (const std::string& choice : getLoadSharingSolverNames())
         choices += (choices.empty() ? "" : ", ") + choice;
-    throw std::invalid_argument("unknown load-sharing solver '" + name + "' (choose one of: " +
-                                choices + ")");
+    throw std::invalid_argument("unknown load-sharing solver '" + name +
+                                "' (choose one of: " + choices + ")");
 }
 
 }  // namespace handexo

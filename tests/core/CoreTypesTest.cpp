@@ -6,6 +6,7 @@
 
 #include "CoreTestUtil.h"
 #include "handexo/core/Body.h"
+#include "handexo/core/CoordinateSpringDamper.h"
 #include "handexo/core/Gravity.h"
 #include "handexo/core/Marker.h"
 #include "handexo/core/PinJoint.h"
@@ -16,8 +17,9 @@ using namespace handexo;
 
 TEST(CoreTypes, RegistersEveryCoreType) {
     const auto r = test::coreRegistry();
-    EXPECT_EQ(r.tags(), (std::vector<std::string>{"Body", "Gravity", "Marker", "PinJoint",
-                                                  "TwoAxisJoint", "WeldJoint"}));
+    EXPECT_EQ(r.tags(), (std::vector<std::string>{"Body", "CoordinateSpringDamper", "Gravity",
+                                                  "Marker", "PinJoint", "TwoAxisJoint",
+                                                  "WeldJoint"}));
 }
 
 TEST(CoreTypes, EveryTypeRoundTripsThroughXml) {
@@ -60,6 +62,13 @@ TEST(CoreTypes, EveryTypeRoundTripsThroughXml) {
     marker.body = "b";
     marker.location = {-1e-3, 2e-3, 3.3e-3};
     spec.add(marker);
+    CoordinateSpringDamperSpec passive;
+    passive.name = "passive";
+    passive.coordinate = "mcp_flexion";
+    passive.stiffness = 0.05;
+    passive.damping = 0.002;
+    passive.rest_value = 0.1;
+    spec.add(passive);
     GravitySpec gravity;
     gravity.name = "g";
     gravity.acceleration = {-9.80665, 0, 0};

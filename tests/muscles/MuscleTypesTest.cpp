@@ -38,7 +38,8 @@ TEST(MuscleTypes, HandModelBuildsWithItsJointsAndMuscles) {
                                                      "dip_flexion", "cmc_flexion", "cmc_abduction",
                                                      "thumb_mcp_flexion", "thumb_ip_flexion"}));
     // gravity along the hand's -x (the gear axes, parallel to the MCP flexion axis)
-    ASSERT_EQ(summary["forces"].size(), 1u);
+    // the forces: gravity and the four damped thumb joints
+    ASSERT_EQ(summary["forces"].size(), 5u);
     const auto* g = model->spec().findAs<GravitySpec>("gravity");
     ASSERT_NE(g, nullptr);
     EXPECT_EQ(g->acceleration, (Vec3{-9.80665, 0, 0}));

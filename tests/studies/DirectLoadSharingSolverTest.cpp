@@ -1,13 +1,12 @@
 // The direct (active-set QP) solver: exact KKT points on random frames with active bounds,
 // warm starts, the large-weight limit and degenerate frames.
-#include "handexo/studies/DirectLoadSharingSolver.h"
-
 #include <gtest/gtest.h>
 
 #include <random>
 #include <stdexcept>
 #include <vector>
 
+#include "handexo/studies/DirectLoadSharingSolver.h"
 #include "studies/LoadSharingTestUtil.h"
 
 using handexo::DirectLoadSharingSolver;

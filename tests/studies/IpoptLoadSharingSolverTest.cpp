@@ -1,8 +1,6 @@
 // The Ipopt solver: KKT points for p = 2 and p = 3, agreement with the exact QP solver, warm
 // re-optimization along a sequence, statuses for degenerate frames, and proof that the Ipopt
 // that runs is the system library even with Simbody's bundled copy loaded in the process.
-#include "handexo/studies/IpoptLoadSharingSolver.h"
-
 #include <SimTKmath.h>
 #include <dlfcn.h>
 #include <gtest/gtest.h>
@@ -15,6 +13,7 @@
 #include <vector>
 
 #include "handexo/studies/DirectLoadSharingSolver.h"
+#include "handexo/studies/IpoptLoadSharingSolver.h"
 #include "studies/LoadSharingTestUtil.h"
 
 using handexo::DirectLoadSharingSolver;

@@ -1,7 +1,5 @@
 // The load-sharing objective against its definition (paper eq. 3), its derivatives against
 // central finite differences, and input validation by message.
-#include "handexo/studies/LoadSharingProblem.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "handexo/studies/LoadSharingProblem.h"
 #include "studies/LoadSharingTestUtil.h"
 
 using handexo::LoadSharingProblem;
@@ -105,9 +104,9 @@ TEST(LoadSharingProblem, PassiveForcesCountOnlyWhenIncluded) {
     EXPECT_EQ(p.calcObjective(a), without);
     p.setIncludePassiveForces(true);
     EXPECT_NE(p.calcObjective(a), without);
-    EXPECT_LT((p.getTargetMoments() - (p.getTorques() - p.getMomentArms() * p.getPassiveForces()))
-                  .norm(),
-              1e-15);
+    EXPECT_LT(
+        (p.getTargetMoments() - (p.getTorques() - p.getMomentArms() * p.getPassiveForces())).norm(),
+        1e-15);
 }
 
 TEST(LoadSharingProblem, GradientMatchesCentralDifferences) {
@@ -165,11 +164,12 @@ TEST(LoadSharingProblem, QuadraticCaseHasTheConstantHessianOfTheQp) {
     const Eigen::MatrixXd expected =
         2.0 * Eigen::MatrixXd::Identity(6, 6) + 2.0 * p.getResidualWeight() * m.transpose() * m;
     for (int trial = 0; trial < 5; ++trial)
-        EXPECT_LT((p.calcHessian(interiorPoint(rng, 6)) - expected).norm(), 1e-12 * expected.norm());
+        EXPECT_LT((p.calcHessian(interiorPoint(rng, 6)) - expected).norm(),
+                  1e-12 * expected.norm());
     // and J is exactly quadratic: J(a) = J(0) + g0^T a + 1/2 a^T H a
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(6), a = interiorPoint(rng, 6);
-    const double quadratic = p.calcObjective(zero) + p.calcGradient(zero).dot(a) +
-                             0.5 * a.dot(expected * a);
+    const double quadratic =
+        p.calcObjective(zero) + p.calcGradient(zero).dot(a) + 0.5 * a.dot(expected * a);
     EXPECT_NEAR(p.calcObjective(a), quadratic, 1e-12 * std::abs(quadratic));
 }
 
@@ -191,7 +191,8 @@ TEST(LoadSharingProblem, BadInputsThrowNamingTheField) {
     expectInvalid([&] { LoadSharingProblem(r, Eigen::Vector2d(50, 60), tau); }, "maxForces");
     expectInvalid([&] { LoadSharingProblem(r, fmax, Eigen::Vector3d(0, 0, 0)); }, "torques");
     expectInvalid([&] { LoadSharingProblem(r, Eigen::Vector3d(50, -1, 70), tau); }, "maxForces[1]");
-    expectInvalid([&] { LoadSharingProblem(r, Eigen::Vector3d(50, nan, 70), tau); }, "maxForces[1]");
+    expectInvalid([&] { LoadSharingProblem(r, Eigen::Vector3d(50, nan, 70), tau); },
+                  "maxForces[1]");
     expectInvalid([&] { LoadSharingProblem(r, fmax, Eigen::Vector2d(inf, 0)); }, "torques[0]");
     Eigen::MatrixXd bad = r;
     bad(1, 2) = nan;

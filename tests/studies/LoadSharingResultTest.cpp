@@ -1,10 +1,10 @@
 // The result's status names and predicates.
-#include "handexo/studies/LoadSharingResult.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
+
+#include "handexo/studies/LoadSharingResult.h"
 
 using handexo::LoadSharingResult;
 using handexo::LoadSharingStatus;

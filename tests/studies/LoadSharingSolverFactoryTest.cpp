@@ -1,11 +1,10 @@
 // Solvers by name: the choices, "auto" picking the exact QP for p = 2 and Ipopt otherwise.
-#include "handexo/studies/LoadSharingSolverFactory.h"
-
 #include <gtest/gtest.h>
 
 #include <random>
 #include <stdexcept>
 
+#include "handexo/studies/LoadSharingSolverFactory.h"
 #include "studies/LoadSharingTestUtil.h"
 
 using handexo::LoadSharingResult;

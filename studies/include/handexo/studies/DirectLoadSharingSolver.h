@@ -11,7 +11,8 @@ namespace handexo {
 /// Settings of DirectLoadSharingSolver.
 struct DirectLoadSharingOptions {
     /// Most passes of the active-set loop (each solves one equality-constrained QP or releases
-    /// one bound) before the solve ends with status MaxIterations.
+    /// one bound) before the solve ends with status MaxIterations. A cold start of 40 muscles
+    /// took up to about 55; raise it for much larger models.
     int maxIterations = 200;
     /// Start from the active set of the result passed in (when it is of the same size).
     bool warmStart = true;
@@ -32,8 +33,9 @@ rounding). The objective falls at every step, so the method ends in finitely man
 The start is the previous frame's active set when \p out holds a result of the same size, else
 the unconstrained minimizer clipped to the box; along a trajectory a frame usually takes one
 Cholesky solve of an n x n block. Multipliers: z_L = grad J at lower-bound activations, z_U =
--grad J at upper-bound ones, zero for the free ones. Cost: tens of nanoseconds to a microsecond
-for 6 muscles; no heap allocation once the working memory has the problem's size. */
+-grad J at upper-bound ones, zero for the free ones. Cost: about 1 us a frame for 6 muscles and
+3 coordinates (bench/LoadSharingBench.cpp); no heap allocation once the working memory has the
+problem's size. */
 class DirectLoadSharingSolver : public LoadSharingSolver {
 public:
     explicit DirectLoadSharingSolver(const DirectLoadSharingOptions& options = {});
@@ -50,12 +52,12 @@ private:
 
     DirectLoadSharingOptions m_options;
     // working memory of one solve (kept to avoid allocation; nothing carries between frames)
-    Eigen::MatrixXd m_hessian;    // H
-    Eigen::VectorXd m_linear;     // g0 = grad J(0)
-    Eigen::VectorXd m_a;          // the iterate
-    Eigen::VectorXd m_gradient;   // H a + g0
-    Eigen::MatrixXd m_block;      // H_FF, factorized in place
-    Eigen::VectorXd m_target;     // minimizer over the free activations
+    Eigen::MatrixXd m_hessian;         // H
+    Eigen::VectorXd m_linear;          // g0 = grad J(0)
+    Eigen::VectorXd m_a;               // the iterate
+    Eigen::VectorXd m_gradient;        // H a + g0
+    Eigen::MatrixXd m_block;           // H_FF, factorized in place
+    Eigen::VectorXd m_target;          // minimizer over the free activations
     std::vector<signed char> m_bound;  // -1 at a_min, +1 at 1, 0 free
     std::vector<int> m_free;
     double m_lower = 0.0;

@@ -12,17 +12,19 @@ namespace handexo {
 
 /// Settings of IpoptLoadSharingSolver; each names the Ipopt option it sets.
 struct IpoptLoadSharingOptions {
-    double tolerance = 1e-10;           ///< "tol": scaled NLP error to stop at
-    double acceptableTolerance = 1e-6;  ///< "acceptable_tol"
-    int maxIterations = 200;            ///< "max_iter"
+    double tolerance = 1e-10;             ///< "tol": scaled NLP error to stop at
+    double acceptableTolerance = 1e-6;    ///< "acceptable_tol"
+    int maxIterations = 200;              ///< "max_iter"
     std::string muStrategy = "monotone";  ///< "mu_strategy": "monotone" or "adaptive"
     std::string linearSolver = "mumps";   ///< "linear_solver" (Debian's Ipopt has MUMPS)
     /// "bound_relax_factor": 0 keeps Ipopt on the true bounds, so that its multipliers belong to
     /// them (Ipopt's default 1e-8 leaves KKT errors of about 1e-8 times the Hessian).
     double boundRelaxFactor = 0.0;
     /// Start each solve from the result passed in when it is a finite point of the same size
-    /// (x and bound multipliers, "warm_start_init_point"). Independently of this, the kept
-    /// application is re-optimized ("ReOptimizeTNLP") whenever the size has not changed.
+    /// (x and bound multipliers, "warm_start_init_point"). This pays along a trajectory; for
+    /// unrelated frames pass a fresh result (a start far away costs more than a cold one).
+    /// Independently of this, the kept application is re-optimized ("ReOptimizeTNLP") whenever
+    /// the size has not changed.
     bool warmStart = true;
     /// "mu_init" of a warm-started solve (a cold solve keeps Ipopt's 0.1). Starting at Ipopt's
     /// mu_min from the last frame's point takes about 1.3 iterations a frame along a trajectory,
@@ -34,7 +36,7 @@ struct IpoptLoadSharingOptions {
     /// "min_refinement_steps": Ipopt's default 1 costs one more MUMPS solve (about a third of an
     /// iteration's time here) per iteration; Ipopt still refines when the residual asks for it.
     int minRefinementSteps = 0;
-    int printLevel = 0;      ///< "print_level" on the console (0: silent; the banner is never shown)
+    int printLevel = 0;  ///< "print_level" on the console (0: silent; the banner is never shown)
     std::string outputFile;  ///< if set, Ipopt also writes its log to this file
     int filePrintLevel = 5;  ///< print level of outputFile (5 names the Ipopt version and solver)
     /// Further Ipopt options, applied after the ones above (for experiments).
@@ -50,6 +52,11 @@ libSimTKmath carries its own Ipopt that exports the same C symbols, so the C int
 SimTK::Optimizer) would run whichever copy the link order picks. One Ipopt application lives as
 long as this object and is re-optimized frame after frame from the previous frame's solution;
 keep one solver per thread. For p = 2 Ipopt is told that the Hessian is constant.
+
+Cost along a trajectory of 6 muscles and 3 coordinates: about 0.7-0.8 ms a frame on the
+project machine (1.3 Ipopt iterations), about half of it MUMPS 5.5's fixed cost per call
+(Debian's only linear solver for Ipopt; Ipopt 3.11 also redoes the symbolic factorization at
+every solve). The direct solver does a p = 2 frame in about 1 us.
 
 The adapter to Ipopt's TNLP reports the exact gradient and Hessian of LoadSharingProblem and, at
 the end, Ipopt's x, z_L and z_U; the objective is J at that x. Every Ipopt return code becomes a

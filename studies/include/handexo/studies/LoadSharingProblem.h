@@ -37,7 +37,7 @@ dimensions (n muscles, m coordinates) are fixed by the constructor. */
 class LoadSharingProblem {
 public:
     /// \p momentArms R (m x n, m), \p maxForces fmax (n, N), \p torques tau (m, N*m). The passive
-    /// forces start at zero and excluded; p = 2, w = 100, a_min = 0 (the paper's values).
+    /// forces start at zero and are excluded; p = 2, w = 100, a_min = 0 (the paper's values).
     LoadSharingProblem(const Eigen::MatrixXd& momentArms, const Eigen::VectorXd& maxForces,
                        const Eigen::VectorXd& torques);
 

@@ -32,7 +32,8 @@ struct LoadSharingResult {
     std::string message;  ///< the solver's own words, e.g. "Ipopt: Solve_Succeeded"
     std::string solver;   ///< the solver that wrote this result: "direct" or "ipopt"
     int iterations = 0;   ///< Ipopt iterations, or equality-QP solves of the direct solver
-    double objective = std::numeric_limits<double>::quiet_NaN();  ///< J(a), dimensionless
+    /// J(a), dimensionless
+    double objective = std::numeric_limits<double>::quiet_NaN();
     Eigen::VectorXd activations;            ///< a, n values in [a_min, 1]
     Eigen::VectorXd forces;                 ///< active forces a .* fmax, N (passive not included)
     Eigen::VectorXd residual;               ///< C = b - M a, N*m, one per coordinate

@@ -1,0 +1,48 @@
+#include "handexo/core/CoordinateSpringDamper.h"
+
+#include "handexo/core/PinJoint.h"
+#include "handexo/core/SystemBuilder.h"
+#include "handexo/core/TwoAxisJoint.h"
+
+namespace handexo {
+
+std::shared_ptr<const AttributeTable> CoordinateSpringDamper::attributes() {
+    using S = CoordinateSpringDamperSpec;
+    auto t = AttributeTable::forRecord<S>();
+    t->text("coordinate", &S::coordinate).required().doc("the coordinate it acts on");
+    t->real("stiffness", &S::stiffness).unit("N*m/rad").bounds(Bounds::nonNegative())
+        .doc("passive stiffness k");
+    t->real("damping", &S::damping).unit("N*m*s/rad").bounds(Bounds::nonNegative())
+        .doc("passive damping c");
+    t->angle("rest_value", &S::rest_value).doc("angle q0 where the spring is relaxed");
+    return t;
+}
+
+void CoordinateSpringDamper::connect(ConnectContext& context) {
+    m_joint.clear();
+    for (const Component* c : context.components()) {
+        if (auto pin = dynamic_cast<const PinJoint*>(c)) {
+            if (pin->coordinateName() == spec().coordinate) m_joint = c->name();
+        } else if (auto two = dynamic_cast<const TwoAxisJoint*>(c)) {
+            if (two->firstCoordinateName() == spec().coordinate ||
+                two->secondCoordinateName() == spec().coordinate)
+                m_joint = c->name();
+        }
+    }
+    if (m_joint.empty())
+        error(context.diagnostics(), "coordinate '" + spec().coordinate + "' belongs to no joint");
+}
+
+void CoordinateSpringDamper::addToSystem(SystemBuilder& builder) const {
+    const CoordinateInfo& c = builder.coordinate(spec().coordinate);
+    SimTK::MobilizedBody& body = builder.matter().updMobilizedBody(c.body);
+    // Simbody's own elements: a linear spring and a linear damper on one mobility
+    SimTK::Force::MobilityLinearSpring spring(builder.forces(), body, SimTK::MobilizerUIndex(c.qInMobilizer),
+                                              spec().stiffness, spec().rest_value);
+    SimTK::Force::MobilityLinearDamper damper(builder.forces(), body, SimTK::MobilizerUIndex(c.qInMobilizer),
+                                              spec().damping);
+    builder.addForce(name(), spring.getForceIndex());
+    builder.addForce(name() + "/damper", damper.getForceIndex());
+}
+
+}  // namespace handexo

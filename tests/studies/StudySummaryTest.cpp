@@ -1,0 +1,51 @@
+#include "StudySummary.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+using namespace handexo;
+
+namespace {
+std::vector<double> times() {
+    std::vector<double> t;
+    for (int i = 0; i <= 1500; ++i) t.push_back(i * 1e-3);
+    return t;
+}
+}  // namespace
+
+TEST(OscillationIndex, SmallForTheMotionLargeForAnOscillation) {
+    const auto t = times();
+    std::vector<double> smooth, shaky;
+    for (double x : t) {
+        smooth.push_back(std::sin(M_PI * x / 1.5));  // the closing-opening force shape
+        shaky.push_back(smooth.back() + 0.3 * std::sin(2 * M_PI * 12 * x));  // + 12 Hz
+    }
+    const double calm = oscillationIndex(t, smooth, 0.15), rough = oscillationIndex(t, shaky, 0.15);
+    EXPECT_LT(calm, 0.05);
+    EXPECT_GT(rough, 0.2);
+    // the 12 Hz part is 0.3 / sqrt(2) in RMS against a signal of RMS ~ sqrt(0.5 + 0.045)
+    EXPECT_NEAR(rough, 0.3 / std::sqrt(2) / std::sqrt(0.5 + 0.045), 0.05);
+    EXPECT_EQ(oscillationIndex(t, std::vector<double>(t.size(), 0.0), 0.15), 0.0);
+}
+
+TEST(SummarizeRun, PeaksMeansAndGroups) {
+    Table table({"time", "ring_force_z", "motor_angle", "motor_torque", "activation_F",
+                 "activation_E"});
+    for (int i = 0; i <= 100; ++i) {
+        const double t = i * 0.01;
+        table.appendRow({t, -2 * std::sin(M_PI * t), 0.2 * std::sin(M_PI * t), 0.05, 0.4, 0.1});
+    }
+    StudySummaryInputs in;
+    in.muscles = {"F", "E"};
+    in.flexor = {true, false};
+    in.failures = 2;
+    const auto s = summarizeRun(table, in);
+    EXPECT_NEAR(s["peak_ring_force_z"].get<double>(), 2.0, 1e-12);  // max |f|
+    EXPECT_NEAR(s["peak_motor_angle_deg"].get<double>(), 0.2 * 180 / M_PI, 1e-9);
+    EXPECT_NEAR(s["peak_motor_torque"].get<double>(), 0.05, 1e-15);
+    EXPECT_NEAR(s["mean_activation_flexors"].get<double>(), 0.4, 1e-12);
+    EXPECT_NEAR(s["mean_activation_extensors"].get<double>(), 0.1, 1e-12);
+    EXPECT_EQ(s["load_sharing_failures"], 2);
+    EXPECT_EQ(s["oscillating"], false);
+}
