@@ -18,11 +18,8 @@ void Controller::validate(Diagnostics& diagnostics) const {
 void Controller::connect(ConnectContext& context) {
     m_motor = context.require<Motor>(*this, "motor", fields().motor, "Motor");
     m_cell = context.require<LoadCell>(*this, "load_cell", fields().load_cell, "LoadCell");
-    m_ringJoint.clear();
-    for (const Component* c : context.components()) {
-        if (auto pin = dynamic_cast<const PinJoint*>(c))
-            if (pin->coordinateName() == fields().ring_gear) m_ringJoint = c->name();
-    }
+    const Component* joint = context.findJointOfCoordinate(fields().ring_gear);
+    m_ringJoint = dynamic_cast<const PinJoint*>(joint) ? joint->name() : "";
     if (m_ringJoint.empty())
         error(context.diagnostics(),
               "ring_gear '" + fields().ring_gear + "' is not the coordinate of a PinJoint");

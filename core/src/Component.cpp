@@ -1,6 +1,8 @@
 #include "handexo/core/Component.h"
 
 #include "handexo/core/Body.h"
+#include "handexo/core/PinJoint.h"
+#include "handexo/core/TwoAxisJoint.h"
 
 namespace handexo {
 
@@ -28,6 +30,18 @@ ConnectContext::ConnectContext(const std::vector<const Component*>& components,
 const Component* ConnectContext::find(const std::string& name) const {
     for (const Component* c : m_components)
         if (c->name() == name) return c;
+    return nullptr;
+}
+
+const Component* ConnectContext::findJointOfCoordinate(const std::string& coordinate) const {
+    for (const Component* c : m_components) {
+        if (auto pin = dynamic_cast<const PinJoint*>(c)) {
+            if (pin->coordinateName() == coordinate) return c;
+        } else if (auto two = dynamic_cast<const TwoAxisJoint*>(c)) {
+            if (two->firstCoordinateName() == coordinate || two->secondCoordinateName() == coordinate)
+                return c;
+        }
+    }
     return nullptr;
 }
 

@@ -1,8 +1,6 @@
 #include "handexo/core/CoordinateSpringDamper.h"
 
-#include "handexo/core/PinJoint.h"
 #include "handexo/core/SystemBuilder.h"
-#include "handexo/core/TwoAxisJoint.h"
 
 namespace handexo {
 
@@ -19,16 +17,8 @@ std::shared_ptr<const AttributeTable> CoordinateSpringDamper::attributes() {
 }
 
 void CoordinateSpringDamper::connect(ConnectContext& context) {
-    m_joint.clear();
-    for (const Component* c : context.components()) {
-        if (auto pin = dynamic_cast<const PinJoint*>(c)) {
-            if (pin->coordinateName() == spec().coordinate) m_joint = c->name();
-        } else if (auto two = dynamic_cast<const TwoAxisJoint*>(c)) {
-            if (two->firstCoordinateName() == spec().coordinate ||
-                two->secondCoordinateName() == spec().coordinate)
-                m_joint = c->name();
-        }
-    }
+    const Component* joint = context.findJointOfCoordinate(spec().coordinate);
+    m_joint = joint ? joint->name() : "";
     if (m_joint.empty())
         error(context.diagnostics(), "coordinate '" + spec().coordinate + "' belongs to no joint");
 }

@@ -54,16 +54,7 @@ void GearTrain::connect(ConnectContext& context) {
     m_joints.clear();
     for (const auto& m : spec().meshes) {
         for (const std::string* coordinate : {&m.driver, &m.driven}) {
-            const Component* owner = nullptr;
-            for (const Component* c : context.components()) {
-                if (auto pin = dynamic_cast<const PinJoint*>(c)) {
-                    if (pin->coordinateName() == *coordinate) owner = c;
-                } else if (auto two = dynamic_cast<const TwoAxisJoint*>(c)) {
-                    if (two->firstCoordinateName() == *coordinate ||
-                        two->secondCoordinateName() == *coordinate)
-                        owner = c;
-                }
-            }
+            const Component* owner = context.findJointOfCoordinate(*coordinate);
             if (!owner) {
                 context.diagnostics().error(m.where, typeName(), name(),
                                             "Mesh names coordinate '" + *coordinate +

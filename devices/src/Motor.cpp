@@ -100,11 +100,8 @@ std::shared_ptr<const AttributeTable> Motor::attributes() {
 }
 
 void Motor::connect(ConnectContext& context) {
-    m_joint.clear();
-    for (const Component* c : context.components()) {
-        if (auto pin = dynamic_cast<const PinJoint*>(c))
-            if (pin->coordinateName() == spec().coordinate) m_joint = c->name();
-    }
+    const Component* joint = context.findJointOfCoordinate(spec().coordinate);
+    m_joint = dynamic_cast<const PinJoint*>(joint) ? joint->name() : "";
     if (m_joint.empty())
         error(context.diagnostics(),
               "coordinate '" + spec().coordinate + "' is not the coordinate of a PinJoint");

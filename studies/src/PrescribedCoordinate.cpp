@@ -66,16 +66,8 @@ void PrescribedCoordinate::validate(Diagnostics& diagnostics) const {
 
 void PrescribedCoordinate::connect(ConnectContext& context) {
     const auto& s = spec();
-    m_joint.clear();
-    for (const Component* c : context.components()) {
-        if (auto pin = dynamic_cast<const PinJoint*>(c)) {
-            if (pin->coordinateName() == s.coordinate) m_joint = c->name();
-        } else if (auto two = dynamic_cast<const TwoAxisJoint*>(c)) {
-            if (two->firstCoordinateName() == s.coordinate ||
-                two->secondCoordinateName() == s.coordinate)
-                m_joint = c->name();
-        }
-    }
+    const Component* joint = context.findJointOfCoordinate(s.coordinate);
+    m_joint = joint ? joint->name() : "";
     if (m_joint.empty()) {
         error(context.diagnostics(), "coordinate '" + s.coordinate + "' belongs to no joint");
         return;

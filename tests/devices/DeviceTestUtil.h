@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "TestSupport.h"
 #include "handexo/core/Model.h"
 #include "handexo/core/Registry.h"
 #include "handexo/core/XmlModel.h"
@@ -15,20 +16,6 @@ inline Registry deviceRegistry() {
     registerCoreTypes(r);
     registerDeviceTypes(r);
     return r;
-}
-
-inline std::string modelXml(const std::string& elements) {
-    return "<handexo version=\"1\">\n" + elements + "\n</handexo>\n";
-}
-
-template <class F>
-std::string inputErrorOf(F&& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "";
 }
 
 /// Three equal gears on a welded base, each with an off-axis centre of mass so gravity (in the

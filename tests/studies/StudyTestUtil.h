@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "TestSupport.h"
 #include "handexo/core/Model.h"
 #include "handexo/core/Registry.h"
 #include "handexo/core/XmlModel.h"
@@ -14,10 +15,6 @@ inline Registry allTypes() {
     Registry r;
     registerAllTypes(r);
     return r;
-}
-
-inline std::string modelXml(const std::string& elements) {
-    return "<handexo version=\"1\">\n" + elements + "\n</handexo>\n";
 }
 
 }  // namespace handexo::test

@@ -98,6 +98,8 @@ public:
         reportDangling(from, attribute, name, kind, c != nullptr);
         return nullptr;
     }
+    /// The PinJoint or TwoAxisJoint that creates coordinate `coordinate`, or nullptr.
+    const Component* findJointOfCoordinate(const std::string& coordinate) const;
     /// True when `name` is "ground" or a Body component; reports otherwise.
     bool requireBody(const Component& from, const std::string& attribute, const std::string& name);
 
