@@ -99,3 +99,40 @@ TEST(Cli, SchemaListsAttributesWithUnitsAndDefaults) {
     EXPECT_EQ(unknown.code, 2);
     EXPECT_NE(unknown.err.find("did you mean 'Body'?"), std::string::npos) << unknown.err;
 }
+
+TEST(Cli, RunWritesTheTableTwiceAndTheSummary) {
+    const fs::path out = fs::temp_directory_path() / "handexo_cli_test" / "run";
+    fs::remove_all(out);
+    const CommandResult r = handexo("run " + model("studies/paper_passive.xml") + " --out " +
+                                    out.string() + " --set study.duration=0.05 --quiet");
+    ASSERT_EQ(r.code, 0) << r.err;
+    std::ifstream csv(out / "timeseries.csv"), sto(out / "timeseries.sto");
+    std::string csvHeader, stoLine, stoHeader;
+    std::getline(csv, csvHeader);
+    while (std::getline(sto, stoLine) && stoLine != "endheader") {
+    }
+    std::getline(sto, stoHeader);
+    for (char& c : stoHeader)
+        if (c == '\t') c = ',';
+    EXPECT_EQ(csvHeader, stoHeader);
+    EXPECT_EQ(csvHeader.rfind("time,mcp_flexion,mcp_flexion_speed,motor_angle,", 0), 0u) << csvHeader;
+    std::stringstream text;
+    text << std::ifstream(out / "summary.json").rdbuf();
+    const auto summary = nlohmann::json::parse(text.str());
+    EXPECT_EQ(summary["frames"], 51);
+    EXPECT_EQ(summary["parameters"]["duration"], 0.05);
+}
+
+TEST(Cli, RunRejectsBadSettingsWithTheirFileAndLine) {
+    const CommandResult typo = handexo("run " + model("studies/paper_passive.xml") +
+                                       " --out /tmp/never --set motor.dampng=1");
+    EXPECT_EQ(typo.code, 2);
+    EXPECT_NE(typo.err.find("exo.xml:"), std::string::npos) << typo.err;
+    EXPECT_NE(typo.err.find("Motor 'motor': has no attribute 'dampng'; did you mean 'damping'?"),
+              std::string::npos)
+        << typo.err;
+    const CommandResult syntax =
+        handexo("run " + model("studies/paper_passive.xml") + " --out /tmp/never --set kp");
+    EXPECT_EQ(syntax.code, 2);
+    EXPECT_FALSE(fs::exists("/tmp/never/summary.json"));
+}

@@ -1,0 +1,49 @@
+// Every type of every library registered together, and the shipped models built with them.
+
+#include "handexo/studies/StudyTypes.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "StudyTestUtil.h"
+#include "handexo/core/ModelSummary.h"
+#include "handexo/devices/RingBushing.h"
+
+using namespace handexo;
+
+TEST(StudyTypes, RegistersEveryLibrarysTypes) {
+    const auto r = test::allTypes();
+    for (const char* tag : {"Body", "PinJoint", "HillMuscle", "GearTrain", "RingBushing", "Motor",
+                            "LoadCell", "PassiveController", "AdmittanceController", "Study",
+                            "LoadSharing", "PrescribedCoordinate", "CoordinateSpringDamper"})
+        EXPECT_NE(r.find(tag), nullptr) << tag;
+}
+
+TEST(StudyTypes, TheAssemblyStartsAssembledWithOneExoskeletonDegreeOfFreedom) {
+    const auto r = test::allTypes();
+    Model model(readModelFile(std::string(HANDEXO_MODELS_DIR) + "/hand_exo.xml", r), r);
+    const nlohmann::json s = summarizeModel(model);
+    EXPECT_LT(s["constraint_error"].get<double>(), 1e-10);
+    EXPECT_EQ(s["independent_dofs_exoskeleton"], 1);
+    EXPECT_EQ(s["muscles"].size(), 6u);
+    // both rings start undeflected, so their springs carry no force
+    for (const char* ring : {"index_ring", "thumb_ring"}) {
+        const RingBushingOutputs o =
+            model.findComponentAs<RingBushing>(ring)->bind(model).calcOutputs(model.initialState());
+        for (int i = 0; i < 3; ++i) EXPECT_NEAR(o.deflection[i], 0, 1e-15) << ring;
+    }
+    // the muscle keys `handexo validate --json` promises
+    for (const auto& m : s["muscles"])
+        for (const char* key : {"max_isometric_force", "optimal_fiber_length", "tendon_slack_length",
+                                "pennation_angle", "path_length", "moment_arms",
+                                "max_force_current_state"})
+            EXPECT_TRUE(m.contains(key)) << m["name"] << " " << key;
+}
+
+TEST(StudyTypes, EveryShippedStudyBuilds) {
+    const auto r = test::allTypes();
+    for (const char* study : {"paper_passive.xml", "paper_admittance.xml"}) {
+        Model model(readModelFile(std::string(HANDEXO_MODELS_DIR) + "/studies/" + study, r), r);
+        EXPECT_NE(model.findComponent("controller"), nullptr) << study;
+    }
+}
