@@ -33,6 +33,15 @@ nlohmann::json summarizeRun(const Table& table, const StudySummaryInputs& in) {
         return peak;
     };
     s["peak_ring_force_z"] = peakAbs("ring_force_z");
+    // signed peaks: +z is the finger pushing the ring into flexion, -z pulling it into extension
+    double flexion = 0, extension = 0;
+    for (double v : table.column("ring_force_z")) {
+        if (!std::isfinite(v)) continue;
+        flexion = std::max(flexion, v);
+        extension = std::max(extension, -v);
+    }
+    s["peak_ring_force_z_flexion"] = flexion;
+    s["peak_ring_force_z_extension"] = extension;
     s["peak_motor_angle_deg"] = peakAbs("motor_angle") * 180 / M_PI;
     s["peak_motor_torque"] = peakAbs("motor_torque");
     // time means of the group means

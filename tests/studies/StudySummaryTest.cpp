@@ -42,6 +42,8 @@ TEST(SummarizeRun, PeaksMeansAndGroups) {
     in.failures = 2;
     const auto s = summarizeRun(table, in);
     EXPECT_NEAR(s["peak_ring_force_z"].get<double>(), 2.0, 1e-12);  // max |f|
+    EXPECT_NEAR(s["peak_ring_force_z_extension"].get<double>(), 2.0, 1e-12);  // f = -2 sin
+    EXPECT_NEAR(s["peak_ring_force_z_flexion"].get<double>(), 0.0, 1e-12);
     EXPECT_NEAR(s["peak_motor_angle_deg"].get<double>(), 0.2 * 180 / M_PI, 1e-9);
     EXPECT_NEAR(s["peak_motor_torque"].get<double>(), 0.05, 1e-15);
     EXPECT_NEAR(s["mean_activation_flexors"].get<double>(), 0.4, 1e-12);
