@@ -17,7 +17,7 @@
      moves almost along the thumb's own proximal phalanx, which a straight, passive thumb cannot
      follow (its CMC rotations move the metacarpal head across its axis, not along it); with the
      index ring's kx 500, cx 80 the thumb would load the gear train so that the index ring's
-     passive peak force rose from 1.45 N to 2.64 N (1.09 N with no thumb ring at all; measured
+     passive peak force rose from 1.44 N to 2.71 N (1.18 N with no thumb ring at all; measured
      with `handexo run models/studies/paper_passive.xml --set thumb_ring.stiffness=...`). -->
 <handexo version="1">
   <include file="hand.xml"/>
