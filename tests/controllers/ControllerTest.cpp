@@ -135,3 +135,38 @@ TEST(PDController, SampledLoopHoldsTheTorqueBetweenSamples) {
     // the held torque is the PD law at the last sample's angle
     EXPECT_LT(c, 0.04 * 0.5);
 }
+
+TEST(AdmittanceController, SampledLoopUsesReadingsDelaySecondsOld) {
+    const auto r = registry();
+    // the virtual point's speed after a few samples, with and without a two-sample delay
+    auto speedsAfter = [&](const std::string& delay) {
+        Model model(readModelString(rig("", "<AdmittanceController name=\"adm\" "
+                                            "ring_gear=\"motor_angle\" gear_ratio=\"1\" m=\"0.01\" "
+                                            "c=\"0\" kp=\"0\" sample_rate=\"100\" delay=\"" +
+                                                delay + "\"/>"),
+                                    r),
+                    r);
+        const auto adm = model.findComponentAs<Controller>("adm")->bind(model);
+        SimTK::State s = model.initialState();
+        s.updQ()[0] = 0.01;  // deflect the ring: the finger now pulls on it
+        SimTK::RungeKuttaMersonIntegrator integrator(model.system());
+        integrator.setAccuracy(1e-9);
+        SimTK::TimeStepper stepper(model.system(), integrator);
+        stepper.initialize(s);
+        std::vector<double> speeds;
+        for (double t : {0.005, 0.015, 0.025}) {
+            stepper.stepTo(t);
+            const auto x = adm.calcReport(integrator.getState()).states;
+            speeds.push_back(std::sqrt(x[3] * x[3] + x[4] * x[4] + x[5] * x[5]));
+        }
+        return speeds;
+    };
+    const auto now = speedsAfter("0"), late = speedsAfter("0.02");
+    // the loop samples at t = 0, 0.01, 0.02 s; without delay the point moves from the first
+    EXPECT_GT(now[0], 0);
+    // two samples late it still sees the assembly's zero force at t = 0 and 0.01 s
+    EXPECT_EQ(late[0], 0);
+    EXPECT_EQ(late[1], 0);
+    // at t = 0.02 s it acts on the reading taken at t = 0, as the undelayed loop did at t = 0
+    EXPECT_NEAR(late[2], now[0], 1e-12 * now[0]);
+}

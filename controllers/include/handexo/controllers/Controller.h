@@ -4,7 +4,9 @@
 /// and commands the motor torque, running its ControlLaw either continuously (its states are
 /// Simbody z states, integrated with the system) or sampled at `sample_rate` with a hold (its
 /// states are discrete variables, updated by a periodic event; the hardware loop ran at 155 Hz),
-/// optionally on sensor readings `delay` seconds old. The law's parameters are Instance-stage
+/// optionally on sensor readings `delay` seconds old. Sampled, the loop runs at t = 0, 1/rate,
+/// 2/rate, ... and a delay of d s acts on the reading taken round(d * rate) samples earlier (before
+/// the first samples: the reading at the assembly). The law's parameters are Instance-stage
 /// values of the State: a sweep can change them without rebuilding the system.
 ///
 /// The measured force is the load cell's reading (bias included; noise in sampled mode only)
