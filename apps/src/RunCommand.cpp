@@ -14,6 +14,9 @@
 
 namespace handexo::cli {
 
+namespace {
+
+// --set COMPONENT.ATTRIBUTE=VALUE edits, applied to the specs before the model is built
 void applySettings(ModelSpec& spec, const std::vector<std::string>& settings) {
     for (const auto& setting : settings) {
         const auto eq = setting.find('='), dot = setting.find('.');
@@ -37,6 +40,8 @@ void writeRun(const StudyRun& run, const std::string& dir) {
     writeSto(run.table, dir + "/timeseries.sto");
     writeFileAtomically(dir + "/summary.json", run.summary.dump(2) + "\n");
 }
+
+}  // namespace
 
 void addRunCommand(CLI::App& app) {
     auto* cmd = app.add_subcommand("run", "run a hybrid ID/FD study and write its results");
