@@ -1,7 +1,8 @@
 // One passive 1.5 s hybrid ID/FD run of the paper's study (load sharing at every 1 ms frame, the
 // direct solver), split into integration, inverse dynamics, muscles + load sharing and recording.
 //
-//   build/bench/handexo_bench_study --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
+//   build/bench/handexo_bench_study --benchmark_repetitions=3
+//   --benchmark_report_aggregates_only=true
 //
 // Counters (seconds per run): integration_s, inverse_dynamics_s, load_sharing_s, recording_s;
 // and the integrator's steps and realizations per run.
@@ -42,8 +43,12 @@ void runStudy(benchmark::State& state, const std::string& file) {
     state.counters["realizations"] = realizations / n;
 }
 
-void PassiveRun(benchmark::State& state) { runStudy(state, "paper_passive.xml"); }
-void AdmittanceRun(benchmark::State& state) { runStudy(state, "paper_admittance.xml"); }
+void PassiveRun(benchmark::State& state) {
+    runStudy(state, "paper_passive.xml");
+}
+void AdmittanceRun(benchmark::State& state) {
+    runStudy(state, "paper_admittance.xml");
+}
 
 }  // namespace
 

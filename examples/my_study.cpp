@@ -1,9 +1,9 @@
 // A study program of one's own: read a model, build its Simbody system, simulate it freely for one
 // second and print where each coordinate ends up. Usage: my_study MODEL.xml
 
-#include <iostream>
-
 #include <Simbody.h>
+
+#include <iostream>
 
 #include "handexo/core/Model.h"
 #include "handexo/core/SystemBuilder.h"

@@ -1,5 +1,6 @@
-#include "Commands.h"
 #include "handexo/core/Registry.h"
+
+#include "Commands.h"
 #include "handexo/studies/StudyTypes.h"
 
 namespace handexo::cli {

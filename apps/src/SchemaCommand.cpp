@@ -2,7 +2,6 @@
 
 #include <iomanip>
 #include <iostream>
-
 #include <nlohmann/json.hpp>
 
 #include "Commands.h"
@@ -42,16 +41,18 @@ void printTable(const nlohmann::json& t, const std::string& indent) {
         std::string detail = a["type"].get<std::string>();
         if (!a["unit"].get<std::string>().empty()) detail += ", " + a["unit"].get<std::string>();
         if (a.contains("bounds")) detail += ", " + a["bounds"].get<std::string>();
-        detail += a["required"].get<bool>() ? ", required" : ", default " + a["default"].get<std::string>();
+        detail += a["required"].get<bool>() ? ", required"
+                                            : ", default " + a["default"].get<std::string>();
         const std::string name = a["name"].get<std::string>();
         std::cout << indent << std::left << std::setw(28) << name
                   << (name.size() >= 28 ? "\n" + indent + std::string(28, ' ') : "")
                   << a["doc"].get<std::string>() << "\n"
-                  << indent << std::setw(28) << "" << "(" << detail << ")\n";
+                  << indent << std::setw(28) << ""
+                  << "(" << detail << ")\n";
     }
     for (const auto& c : t["children"]) {
-        std::cout << indent << "<" << c["element"].get<std::string>() << "> (repeated): "
-                  << c["doc"].get<std::string>() << '\n';
+        std::cout << indent << "<" << c["element"].get<std::string>()
+                  << "> (repeated): " << c["doc"].get<std::string>() << '\n';
         printTable(c, indent + "    ");
     }
 }

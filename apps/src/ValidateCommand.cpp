@@ -1,7 +1,6 @@
 // handexo validate FILE [--json]: read, build the Simbody system, print its summary.
 
 #include <iostream>
-
 #include <nlohmann/json.hpp>
 
 #include "Commands.h"

@@ -41,7 +41,8 @@ void Controller::addToSystem(SystemBuilder& builder) const {
     SimTK::Force::Custom force(builder.forces(), impl);  // Simbody owns impl
     builder.addForce(name(), force.getForceIndex(), impl);
     Motor::attachCommand(builder, fields().motor, impl);
-    if (isSampled()) builder.system().addEventHandler(new ControllerSampler(*impl, 1.0 / fields().sample_rate));
+    if (isSampled())
+        builder.system().addEventHandler(new ControllerSampler(*impl, 1.0 / fields().sample_rate));
 }
 
 void Controller::initState(const Model& model, SimTK::State& state) const {
@@ -50,8 +51,8 @@ void Controller::initState(const Model& model, SimTK::State& state) const {
     // the ring centre's circle about the ring gear's axis, in ground
     const CoordinateInfo& gear = built.coordinate(fields().ring_gear);
     const SimTK::MobilizedBody& part = built.matter().getMobilizedBody(gear.body);
-    const SimTK::Transform X_GF = part.getParentMobilizedBody().getBodyTransform(state) *
-                                  part.getInboardFrame(state);
+    const SimTK::Transform X_GF =
+        part.getParentMobilizedBody().getBodyTransform(state) * part.getInboardFrame(state);
     RingKinematics k;
     k.axis = fromSimTK(X_GF.z());  // Simbody pins turn about z of their inboard frame
     k.centre = fromSimTK(X_GF.p());
@@ -59,7 +60,8 @@ void Controller::initState(const Model& model, SimTK::State& state) const {
     // the ring centre now, turned back to zero motor angle
     k.ring = m_cell->bind(built).ringCentreInGround(state);
     const CoordinateInfo& motor = built.coordinate(m_motor->spec().coordinate);
-    k.ring = k.ringAt(-built.matter().getMobilizedBody(motor.body).getOneQ(state, motor.qInMobilizer));
+    k.ring =
+        k.ringAt(-built.matter().getMobilizedBody(motor.body).getOneQ(state, motor.qInMobilizer));
     implOf(built, name()).initialize(state, k);
 }
 
@@ -78,9 +80,9 @@ int parameterIndex(const Controller& c, const std::string& name) {
         if (names[i] == name) return int(i);
     std::string known;
     for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-    throw InputError(c.location(), c.typeName(), c.name(),
-                     "has no parameter '" + name + "' (parameters: " +
-                         (known.empty() ? "none" : known) + ")");
+    throw InputError(
+        c.location(), c.typeName(), c.name(),
+        "has no parameter '" + name + "' (parameters: " + (known.empty() ? "none" : known) + ")");
 }
 }  // namespace
 
@@ -93,7 +95,8 @@ double Controller::Handle::getParameter(const SimTK::State& state, const std::st
     return m_impl->getParameters(state)[parameterIndex(m_impl->controller(), name)];
 }
 
-void Controller::describe(const Model& model, const SimTK::State& state, nlohmann::json& out) const {
+void Controller::describe(const Model& model, const SimTK::State& state,
+                          nlohmann::json& out) const {
     const ControllerReport r = bind(model).calcReport(state);
     out["motor"] = fields().motor;
     out["sample_rate"] = fields().sample_rate;

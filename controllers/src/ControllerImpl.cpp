@@ -31,7 +31,9 @@ RingKinematics unpack(const Vector& v) {
     return k;
 }
 // the first element, or nullptr for an empty vector (a law without parameters or states)
-const double* dataOf(const Vector& v) { return v.size() ? &v[0] : nullptr; }
+const double* dataOf(const Vector& v) {
+    return v.size() ? &v[0] : nullptr;
+}
 }  // namespace
 
 ControllerImpl::ControllerImpl(const SimTK::GeneralForceSubsystem& forces,
@@ -60,8 +62,8 @@ void ControllerImpl::realizeTopology(State& state) const {
     if (m_controller.isSampled()) {
         m_sampledStateIndex = allocateDiscrete(m_forces, state, Stage::Dynamics, Vector(n, 0.0));
         m_heldIndex = allocateDiscrete(m_forces, state, Stage::Dynamics, SimTK::Vec2(0));
-        m_bufferIndex =
-            allocateDiscrete(m_forces, state, Stage::Dynamics, Vector(3 * (delaySamples() + 1), 0.0));
+        m_bufferIndex = allocateDiscrete(m_forces, state, Stage::Dynamics,
+                                         Vector(3 * (delaySamples() + 1), 0.0));
     } else if (n > 0) {
         m_zIndex = m_forces.allocateZ(state, Vector(n, 0.0));
     }
@@ -70,7 +72,8 @@ void ControllerImpl::realizeTopology(State& state) const {
 const double* ControllerImpl::states(const State& state) const {
     const int n = m_controller.law().stateCount();
     if (n == 0) return nullptr;
-    if (m_controller.isSampled()) return dataOf(getDiscrete<Vector>(m_forces, state, m_sampledStateIndex));
+    if (m_controller.isSampled())
+        return dataOf(getDiscrete<Vector>(m_forces, state, m_sampledStateIndex));
     return &m_forces.getZ(state)[m_zIndex];
 }
 
@@ -115,7 +118,8 @@ void ControllerImpl::initialize(State& state, const RingKinematics& kinematics) 
         for (int i = 0; i < buffer.size(); ++i) buffer[i] = reading[i % 3];
         const ControlOutputs out =
             law.calcOutputs(in, kinematics, dataOf(getParameters(state)), dataOf(s));
-        updDiscrete<SimTK::Vec2>(m_forces, state, m_heldIndex) = SimTK::Vec2(out.torque, out.desiredAngle);
+        updDiscrete<SimTK::Vec2>(m_forces, state, m_heldIndex) =
+            SimTK::Vec2(out.torque, out.desiredAngle);
     } else if (!x.empty()) {
         for (std::size_t i = 0; i < x.size(); ++i) m_forces.updZ(state)[m_zIndex + int(i)] = x[i];
     }
@@ -136,7 +140,8 @@ void ControllerImpl::sample(State& state) const {
     Vector& x = updDiscrete<Vector>(m_forces, state, m_sampledStateIndex);
     if (x.size() > 0) law.step(in, dataOf(p), period, &x[0]);
     const ControlOutputs out = law.calcOutputs(in, kin, dataOf(p), dataOf(x));
-    updDiscrete<SimTK::Vec2>(m_forces, state, m_heldIndex) = SimTK::Vec2(out.torque, out.desiredAngle);
+    updDiscrete<SimTK::Vec2>(m_forces, state, m_heldIndex) =
+        SimTK::Vec2(out.torque, out.desiredAngle);
 }
 
 ControllerReport ControllerImpl::calcReport(const State& state) const {

@@ -27,7 +27,9 @@ std::shared_ptr<const AttributeTable> admittanceAttributes() {
     auto t = AttributeTable::forRecord<S>();
     detail::addControllerAttributes<S>(*t);
     t->real("m", &S::m).unit("kg").bounds(Bounds::positive()).doc("virtual end-effector mass");
-    t->real("c", &S::c).unit("N*s/m").bounds(Bounds::nonNegative())
+    t->real("c", &S::c)
+        .unit("N*s/m")
+        .bounds(Bounds::nonNegative())
         .doc("virtual end-effector damping");
     t->real("kp", &S::kp).unit("N*m/rad").bounds(Bounds::nonNegative()).doc("proportional gain");
     t->real("kd", &S::kd).unit("N*m*s/rad").bounds(Bounds::nonNegative()).doc("derivative gain");

@@ -27,8 +27,9 @@ void AtomicFile::commit() {
     if (!m_out) throw std::runtime_error("writing '" + m_temporary + "' failed");
     std::error_code ec;
     std::filesystem::rename(m_temporary, m_path, ec);
-    if (ec) throw std::runtime_error("cannot rename '" + m_temporary + "' to '" + m_path +
-                                     "': " + ec.message());
+    if (ec)
+        throw std::runtime_error("cannot rename '" + m_temporary + "' to '" + m_path +
+                                 "': " + ec.message());
     m_committed = true;
 }
 

@@ -10,16 +10,26 @@ namespace handexo {
 
 std::string toString(ValueType t) {
     switch (t) {
-        case ValueType::Real: return "real";
-        case ValueType::Angle: return "angle";
-        case ValueType::Integer: return "integer";
-        case ValueType::Boolean: return "boolean";
-        case ValueType::Text: return "text";
-        case ValueType::Reference: return "reference";
-        case ValueType::Vector3: return "vec3";
-        case ValueType::Angles3: return "angles3";
-        case ValueType::Direction: return "direction";
-        case ValueType::Inertia: return "inertia";
+        case ValueType::Real:
+            return "real";
+        case ValueType::Angle:
+            return "angle";
+        case ValueType::Integer:
+            return "integer";
+        case ValueType::Boolean:
+            return "boolean";
+        case ValueType::Text:
+            return "text";
+        case ValueType::Reference:
+            return "reference";
+        case ValueType::Vector3:
+            return "vec3";
+        case ValueType::Angles3:
+            return "angles3";
+        case ValueType::Direction:
+            return "direction";
+        case ValueType::Inertia:
+            return "inertia";
     }
     return "?";
 }
@@ -30,7 +40,9 @@ bool Bounds::contains(double x) const {
     return aboveMin && belowMax;
 }
 
-bool Bounds::unbounded() const { return std::isinf(min) && std::isinf(max); }
+bool Bounds::unbounded() const {
+    return std::isinf(min) && std::isinf(max);
+}
 
 namespace {
 std::string shortNumber(double x) {
@@ -72,7 +84,8 @@ std::string formatNumbers(const double* x, int n) {
 namespace {
 bool isNumeric(ValueType t) {
     return t == ValueType::Real || t == ValueType::Angle || t == ValueType::Integer ||
-           t == ValueType::Vector3 || t == ValueType::Angles3 || t == ValueType::Direction || t == ValueType::Inertia;
+           t == ValueType::Vector3 || t == ValueType::Angles3 || t == ValueType::Direction ||
+           t == ValueType::Inertia;
 }
 
 // splits on whitespace and commas; every piece must be a finite number
@@ -119,9 +132,10 @@ bool Attribute::parse(Record& record, const std::string& text, bool inDegrees,
         }
         if (x.size() == 1 && !m_bounds.contains(x[0])) {
             const double shown = inDegrees ? x[0] * 180.0 / M_PI : x[0];
-            const Bounds b = inDegrees ? Bounds{m_bounds.min * 180 / M_PI, m_bounds.max * 180 / M_PI,
-                                                m_bounds.minInclusive, m_bounds.maxInclusive}
-                                       : m_bounds;
+            const Bounds b = inDegrees
+                                 ? Bounds{m_bounds.min * 180 / M_PI, m_bounds.max * 180 / M_PI,
+                                          m_bounds.minInclusive, m_bounds.maxInclusive}
+                                 : m_bounds;
             why = "must be " + b.describe(inDegrees ? "deg" : m_unit) + " (got " +
                   shortNumber(shown) + ")";
             return false;
@@ -142,7 +156,9 @@ bool Attribute::parse(Record& record, const std::string& text, bool inDegrees,
     return m_read(record, x, text, why);
 }
 
-std::string Attribute::format(const Record& record) const { return m_write(record); }
+std::string Attribute::format(const Record& record) const {
+    return m_write(record);
+}
 
 std::vector<double> Attribute::numbers(const Record& record) const {
     return m_numbers ? m_numbers(record) : std::vector<double>{};

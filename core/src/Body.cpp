@@ -8,9 +8,13 @@ namespace handexo {
 
 std::shared_ptr<const AttributeTable> Body::attributes() {
     auto t = AttributeTable::forRecord<BodySpec>();
-    t->real("mass", &BodySpec::mass).unit("kg").bounds(Bounds::nonNegative()).required()
+    t->real("mass", &BodySpec::mass)
+        .unit("kg")
+        .bounds(Bounds::nonNegative())
+        .required()
         .doc("mass of the body");
-    t->vec3("center_of_mass", &BodySpec::center_of_mass).unit("m")
+    t->vec3("center_of_mass", &BodySpec::center_of_mass)
+        .unit("m")
         .doc("centre of mass in the body frame");
     t->inertia("inertia", &BodySpec::inertia)
         .doc("inertia about the centre of mass in the body frame: Ixx Iyy Izz Ixy Ixz Iyz");
@@ -23,7 +27,8 @@ std::string inertiaProblem(const Inertia6& I) {
     if (allZero) return "";
     Eigen::Matrix3d m;
     m << I[0], I[3], I[4], I[3], I[1], I[5], I[4], I[5], I[2];
-    const Eigen::Vector3d principal = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(m).eigenvalues();
+    const Eigen::Vector3d principal =
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(m).eigenvalues();
     if (principal.minCoeff() <= 0)
         return "must be positive definite (principal moments " + std::to_string(principal[0]) +
                ", " + std::to_string(principal[1]) + ", " + std::to_string(principal[2]) + ")";

@@ -8,13 +8,20 @@ namespace handexo {
 
 std::string toString(ComponentKind k) {
     switch (k) {
-        case ComponentKind::Body: return "body";
-        case ComponentKind::Joint: return "joint";
-        case ComponentKind::Constraint: return "constraint";
-        case ComponentKind::Force: return "force";
-        case ComponentKind::Muscle: return "muscle";
-        case ComponentKind::Marker: return "marker";
-        case ComponentKind::Setting: return "setting";
+        case ComponentKind::Body:
+            return "body";
+        case ComponentKind::Joint:
+            return "joint";
+        case ComponentKind::Constraint:
+            return "constraint";
+        case ComponentKind::Force:
+            return "force";
+        case ComponentKind::Muscle:
+            return "muscle";
+        case ComponentKind::Marker:
+            return "marker";
+        case ComponentKind::Setting:
+            return "setting";
     }
     return "?";
 }
@@ -38,7 +45,8 @@ const Component* ConnectContext::findJointOfCoordinate(const std::string& coordi
         if (auto pin = dynamic_cast<const PinJoint*>(c)) {
             if (pin->coordinateName() == coordinate) return c;
         } else if (auto two = dynamic_cast<const TwoAxisJoint*>(c)) {
-            if (two->firstCoordinateName() == coordinate || two->secondCoordinateName() == coordinate)
+            if (two->firstCoordinateName() == coordinate ||
+                two->secondCoordinateName() == coordinate)
                 return c;
         }
     }

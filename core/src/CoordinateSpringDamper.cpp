@@ -8,9 +8,13 @@ std::shared_ptr<const AttributeTable> CoordinateSpringDamper::attributes() {
     using S = CoordinateSpringDamperSpec;
     auto t = AttributeTable::forRecord<S>();
     t->text("coordinate", &S::coordinate).required().doc("the coordinate it acts on");
-    t->real("stiffness", &S::stiffness).unit("N*m/rad").bounds(Bounds::nonNegative())
+    t->real("stiffness", &S::stiffness)
+        .unit("N*m/rad")
+        .bounds(Bounds::nonNegative())
         .doc("passive stiffness k");
-    t->real("damping", &S::damping).unit("N*m*s/rad").bounds(Bounds::nonNegative())
+    t->real("damping", &S::damping)
+        .unit("N*m*s/rad")
+        .bounds(Bounds::nonNegative())
         .doc("passive damping c");
     t->angle("rest_value", &S::rest_value).doc("angle q0 where the spring is relaxed");
     return t;
@@ -27,10 +31,11 @@ void CoordinateSpringDamper::addToSystem(SystemBuilder& builder) const {
     const CoordinateInfo& c = builder.coordinate(spec().coordinate);
     SimTK::MobilizedBody& body = builder.matter().updMobilizedBody(c.body);
     // Simbody's own elements: a linear spring and a linear damper on one mobility
-    SimTK::Force::MobilityLinearSpring spring(builder.forces(), body, SimTK::MobilizerUIndex(c.qInMobilizer),
+    SimTK::Force::MobilityLinearSpring spring(builder.forces(), body,
+                                              SimTK::MobilizerUIndex(c.qInMobilizer),
                                               spec().stiffness, spec().rest_value);
-    SimTK::Force::MobilityLinearDamper damper(builder.forces(), body, SimTK::MobilizerUIndex(c.qInMobilizer),
-                                              spec().damping);
+    SimTK::Force::MobilityLinearDamper damper(
+        builder.forces(), body, SimTK::MobilizerUIndex(c.qInMobilizer), spec().damping);
     builder.addForce(name(), spring.getForceIndex());
     builder.addForce(name() + "/damper", damper.getForceIndex());
 }

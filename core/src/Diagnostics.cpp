@@ -79,7 +79,8 @@ InputError::InputError(const SourceLocation& where, const std::string& component
 std::string closestName(const std::string& word, const std::vector<std::string>& candidates) {
     // case-insensitive Levenshtein distance
     auto lower = [](std::string s) {
-        std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+        std::transform(s.begin(), s.end(), s.begin(),
+                       [](unsigned char c) { return std::tolower(c); });
         return s;
     };
     const std::string a = lower(word);

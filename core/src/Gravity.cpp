@@ -6,7 +6,8 @@ namespace handexo {
 
 std::shared_ptr<const AttributeTable> Gravity::attributes() {
     auto t = AttributeTable::forRecord<GravitySpec>();
-    t->vec3("acceleration", &GravitySpec::acceleration).unit("m/s^2")
+    t->vec3("acceleration", &GravitySpec::acceleration)
+        .unit("m/s^2")
         .doc("gravitational acceleration in ground");
     return t;
 }

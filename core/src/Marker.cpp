@@ -9,13 +9,17 @@ namespace handexo {
 
 std::shared_ptr<const AttributeTable> Marker::attributes() {
     auto t = AttributeTable::forRecord<MarkerSpec>();
-    t->reference("body", &MarkerSpec::body).required().refersTo("Body")
+    t->reference("body", &MarkerSpec::body)
+        .required()
+        .refersTo("Body")
         .doc("body the point is fixed on");
     t->vec3("location", &MarkerSpec::location).unit("m").doc("point in the body frame");
     return t;
 }
 
-void Marker::connect(ConnectContext& context) { context.requireBody(*this, "body", spec().body); }
+void Marker::connect(ConnectContext& context) {
+    context.requireBody(*this, "body", spec().body);
+}
 
 void Marker::addToSystem(SystemBuilder& builder) const {
     builder.addStation({name(), builder.bodyIndex(spec().body), toVec3(spec().location)});
@@ -23,8 +27,9 @@ void Marker::addToSystem(SystemBuilder& builder) const {
 
 void Marker::describe(const Model& model, const SimTK::State& state, nlohmann::json& out) const {
     const StationInfo& s = model.built().station(name());
-    const SimTK::Vec3 p = model.built().matter().getMobilizedBody(s.body)
-                              .findStationLocationInGround(state, s.location);
+    const SimTK::Vec3 p =
+        model.built().matter().getMobilizedBody(s.body).findStationLocationInGround(state,
+                                                                                    s.location);
     out["location_in_ground"] = {p[0], p[1], p[2]};
 }
 

@@ -5,7 +5,6 @@
 #include <set>
 
 #include "handexo/core/Body.h"
-
 #include "handexo/core/SystemBuilder.h"
 
 namespace handexo {
@@ -77,8 +76,8 @@ void addInBodyOrder(const std::vector<std::unique_ptr<Component>>& components,
     for (const Component* c : pending) {
         for (const auto& b : c->requiredBodies()) {
             if (!builder.hasBody(b))
-                c->error(diagnostics, "body '" + b +
-                                          "' is not connected to ground by a chain of joints");
+                c->error(diagnostics,
+                         "body '" + b + "' is not connected to ground by a chain of joints");
         }
         for (const auto& other : c->requiredComponents()) {
             if (!added.count(other))
@@ -100,7 +99,8 @@ Model::Model(ModelSpec spec, const Registry& registry) : m_impl(std::make_unique
     for (std::size_t i = 0; i < m.spec.size(); ++i) {
         const ComponentSpec& s = m.spec.at(i);
         const ComponentType* type = registry.find(s.typeName());
-        if (!type) throw std::logic_error("component type '" + s.typeName() + "' is not registered");
+        if (!type)
+            throw std::logic_error("component type '" + s.typeName() + "' is not registered");
         if (s.name.empty()) {
             diagnostics.error(s.where, s.typeName(), "", "has no name");
         } else if (s.name == Body::kGround) {
@@ -156,8 +156,12 @@ Model::Model(ModelSpec spec, const Registry& registry) : m_impl(std::make_unique
 
 Model::~Model() = default;
 
-const ModelSpec& Model::spec() const { return m_impl->spec; }
-const Registry& Model::registry() const { return *m_impl->registry; }
+const ModelSpec& Model::spec() const {
+    return m_impl->spec;
+}
+const Registry& Model::registry() const {
+    return *m_impl->registry;
+}
 const std::vector<std::unique_ptr<Component>>& Model::components() const {
     return m_impl->components;
 }
@@ -168,9 +172,17 @@ const Component* Model::findComponent(const std::string& name) const {
     return nullptr;
 }
 
-const SimTK::MultibodySystem& Model::system() const { return m_impl->builder.system(); }
-const SimTK::SimbodyMatterSubsystem& Model::matter() const { return m_impl->builder.matter(); }
-const SystemBuilder& Model::built() const { return m_impl->builder; }
-const SimTK::State& Model::initialState() const { return m_impl->initial; }
+const SimTK::MultibodySystem& Model::system() const {
+    return m_impl->builder.system();
+}
+const SimTK::SimbodyMatterSubsystem& Model::matter() const {
+    return m_impl->builder.matter();
+}
+const SystemBuilder& Model::built() const {
+    return m_impl->builder;
+}
+const SimTK::State& Model::initialState() const {
+    return m_impl->initial;
+}
 
 }  // namespace handexo

@@ -1,8 +1,7 @@
 #include "handexo/core/ModelSummary.h"
 
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "handexo/core/Model.h"
 #include "handexo/core/SystemBuilder.h"
@@ -34,7 +33,8 @@ nlohmann::json summarizeModel(const Model& model) {
     // every constraint appears at the acceleration level
     out["constraint_equations"] = state.getNUDotErr();
     out["independent_dofs"] = independentDofs(model, state);
-    out["constraint_error"] = state.getQErr().size() ? SimTK::max(SimTK::abs(state.getQErr())) : 0.0;
+    out["constraint_error"] =
+        state.getQErr().size() ? SimTK::max(SimTK::abs(state.getQErr())) : 0.0;
     json bodies = json::array(), joints = json::array(), coordinates = json::array(),
          constraints = json::array(), muscles = json::array(), forces = json::array(),
          markers = json::array(), settings = json::array();
@@ -42,13 +42,27 @@ nlohmann::json summarizeModel(const Model& model) {
         json entry{{"name", c->name()}, {"type", c->typeName()}};
         c->describe(model, state, entry);
         switch (c->kind()) {
-            case ComponentKind::Body: bodies.push_back(entry); break;
-            case ComponentKind::Joint: joints.push_back(entry); break;
-            case ComponentKind::Constraint: constraints.push_back(entry); break;
-            case ComponentKind::Muscle: muscles.push_back(entry); break;
-            case ComponentKind::Force: forces.push_back(entry); break;
-            case ComponentKind::Marker: markers.push_back(entry); break;
-            case ComponentKind::Setting: settings.push_back(entry); break;
+            case ComponentKind::Body:
+                bodies.push_back(entry);
+                break;
+            case ComponentKind::Joint:
+                joints.push_back(entry);
+                break;
+            case ComponentKind::Constraint:
+                constraints.push_back(entry);
+                break;
+            case ComponentKind::Muscle:
+                muscles.push_back(entry);
+                break;
+            case ComponentKind::Force:
+                forces.push_back(entry);
+                break;
+            case ComponentKind::Marker:
+                markers.push_back(entry);
+                break;
+            case ComponentKind::Setting:
+                settings.push_back(entry);
+                break;
         }
     }
     for (const auto& c : built.coordinates()) {
@@ -75,7 +89,8 @@ std::string formatSummary(const nlohmann::json& s) {
     std::ostringstream out;
     auto names = [](const nlohmann::json& list) {
         std::string text;
-        for (const auto& e : list) text += (text.empty() ? "" : ", ") + e["name"].get<std::string>();
+        for (const auto& e : list)
+            text += (text.empty() ? "" : ", ") + e["name"].get<std::string>();
         return text.empty() ? std::string("(none)") : text;
     };
     out << "model        " << s["source"].get<std::string>() << '\n'

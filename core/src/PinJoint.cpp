@@ -9,16 +9,15 @@ std::shared_ptr<const AttributeTable> PinJoint::attributes() {
     auto t = AttributeTable::forRecord<PinJointSpec>();
     detail::addJointFrameAttributes<PinJointSpec>(*t);
     t->direction<PinJointSpec>("axis", &PinJointSpec::axis).doc("rotation axis in the joint frame");
-    detail::addCoordinateAttributes<PinJointSpec>(*t, "", &PinJointSpec::coordinate,
-                                                  &PinJointSpec::range_min,
-                                                  &PinJointSpec::range_max,
-                                                  &PinJointSpec::default_value);
+    detail::addCoordinateAttributes<PinJointSpec>(
+        *t, "", &PinJointSpec::coordinate, &PinJointSpec::range_min, &PinJointSpec::range_max,
+        &PinJointSpec::default_value);
     return t;
 }
 
 namespace detail {
-void checkRange(const Component& c, Diagnostics& d, const std::string& prefix, double lo,
-                double hi, double value) {
+void checkRange(const Component& c, Diagnostics& d, const std::string& prefix, double lo, double hi,
+                double value) {
     if (!(lo < hi)) {
         c.error(d, prefix + "range_min must be below " + prefix + "range_max (got " +
                        std::to_string(lo) + " >= " + std::to_string(hi) + " rad)");

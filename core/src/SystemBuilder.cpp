@@ -15,7 +15,9 @@ void SystemBuilder::addBody(const std::string& name, SimTK::MobilizedBodyIndex i
         throw std::logic_error("body '" + name + "' added to the system twice");
 }
 
-bool SystemBuilder::hasBody(const std::string& name) const { return m_bodies.count(name) > 0; }
+bool SystemBuilder::hasBody(const std::string& name) const {
+    return m_bodies.count(name) > 0;
+}
 
 SimTK::MobilizedBodyIndex SystemBuilder::bodyIndex(const std::string& name) const {
     const auto it = m_bodies.find(name);
@@ -59,7 +61,9 @@ SimTK::UIndex SystemBuilder::uIndex(const SimTK::State& state, const std::string
     return SimTK::UIndex(m_matter.getMobilizedBody(c.body).getFirstUIndex(state) + c.qInMobilizer);
 }
 
-void SystemBuilder::addStation(StationInfo info) { m_stations.push_back(std::move(info)); }
+void SystemBuilder::addStation(StationInfo info) {
+    m_stations.push_back(std::move(info));
+}
 
 const StationInfo& SystemBuilder::station(const std::string& name) const {
     for (const auto& s : m_stations)

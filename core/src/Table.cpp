@@ -42,7 +42,8 @@ namespace {
 
 void writeRows(const Table& t, char separator, std::ostream& out) {
     char buffer[32];
-    for (std::size_t c = 0; c < t.columnCount(); ++c) out << (c ? std::string(1, separator) : "") << t.columns()[c];
+    for (std::size_t c = 0; c < t.columnCount(); ++c)
+        out << (c ? std::string(1, separator) : "") << t.columns()[c];
     out << '\n';
     for (std::size_t r = 0; r < t.rowCount(); ++r) {
         for (std::size_t c = 0; c < t.columnCount(); ++c) {
@@ -55,7 +56,8 @@ void writeRows(const Table& t, char separator, std::ostream& out) {
 }
 
 bool endsWith(const std::string& s, const std::string& suffix) {
-    return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+    return s.size() >= suffix.size() &&
+           s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 std::vector<std::string> split(const std::string& line, bool csv) {
@@ -89,14 +91,18 @@ std::string toCsv(const Table& table) {
 std::string toSto(const Table& table) {
     std::ostringstream out;
     out << table.name << "\nversion=1\nnRows=" << table.rowCount()
-        << "\nnColumns=" << table.columnCount() << "\ninDegrees=" << (table.inDegrees ? "yes" : "no")
-        << "\nendheader\n";
+        << "\nnColumns=" << table.columnCount()
+        << "\ninDegrees=" << (table.inDegrees ? "yes" : "no") << "\nendheader\n";
     writeRows(table, '\t', out);
     return out.str();
 }
 
-void writeCsv(const Table& table, const std::string& path) { writeFileAtomically(path, toCsv(table)); }
-void writeSto(const Table& table, const std::string& path) { writeFileAtomically(path, toSto(table)); }
+void writeCsv(const Table& table, const std::string& path) {
+    writeFileAtomically(path, toCsv(table));
+}
+void writeSto(const Table& table, const std::string& path) {
+    writeFileAtomically(path, toSto(table));
+}
 
 Table readTable(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
@@ -130,7 +136,8 @@ Table parseTable(const std::string& text, const std::string& fileName) {
             if (line.rfind("nRows=", 0) == 0) declaredRows = std::atol(line.c_str() + 6);
         }
         if (!ended) {
-            diagnostics.error({fileName, lineNumber}, "", "", "no 'endheader' line in the .sto header");
+            diagnostics.error({fileName, lineNumber}, "", "",
+                              "no 'endheader' line in the .sto header");
             diagnostics.throwIfErrors();
         }
     }
@@ -157,9 +164,9 @@ Table parseTable(const std::string& text, const std::string& fileName) {
             char* end = nullptr;
             row[c] = std::strtod(fields[c].c_str(), &end);
             if (fields[c].empty() || *end != '\0') {
-                diagnostics.error({fileName, lineNumber}, "", "",
-                                  "column '" + table.columns()[c] + "': '" + fields[c] +
-                                      "' is not a number");
+                diagnostics.error(
+                    {fileName, lineNumber}, "", "",
+                    "column '" + table.columns()[c] + "': '" + fields[c] + "' is not a number");
             }
         }
         table.appendRow(row);

@@ -27,7 +27,8 @@ void TwoAxisJoint::validate(Diagnostics& diagnostics) const {
     detail::checkRange(*this, diagnostics, "second_", s.second_range_min, s.second_range_max,
                        s.second_default_value);
     const SimTK::UnitVec3 a(toVec3(s.first_axis)), b(toVec3(s.second_axis));
-    if (std::abs(SimTK::dot(a, b)) > 1 - 1e-9) error(diagnostics, "first_axis and second_axis are parallel");
+    if (std::abs(SimTK::dot(a, b)) > 1 - 1e-9)
+        error(diagnostics, "first_axis and second_axis are parallel");
 }
 
 std::string TwoAxisJoint::firstCoordinateName() const {

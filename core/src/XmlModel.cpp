@@ -1,11 +1,11 @@
 #include "handexo/core/XmlModel.h"
 
+#include <tinyxml2.h>
+
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
-
-#include <tinyxml2.h>
 
 #include "handexo/core/AtomicFile.h"
 
@@ -61,9 +61,9 @@ public:
         }
         const tinyxml2::XMLElement* root = doc.RootElement();
         if (!root || std::string(root->Name()) != kRootTag) {
-            m_diagnostics.error({file, root ? root->GetLineNum() : 1}, "", "",
-                                std::string("the root element must be <") + kRootTag +
-                                    " version=\"1\">");
+            m_diagnostics.error(
+                {file, root ? root->GetLineNum() : 1}, "", "",
+                std::string("the root element must be <") + kRootTag + " version=\"1\">");
             return;
         }
         const char* version = root->Attribute("version");
@@ -161,8 +161,9 @@ private:
                 continue;
             }
             if (!seen.insert(attribute->name()).second) {
-                m_diagnostics.error(where, type, name,
-                                    "'" + attribute->name() + "' is given twice (in rad and in deg)");
+                m_diagnostics.error(
+                    where, type, name,
+                    "'" + attribute->name() + "' is given twice (in rad and in deg)");
                 continue;
             }
             std::string why;

@@ -1,13 +1,12 @@
 #include "handexo/devices/GearTrain.h"
 
 #include <algorithm>
-
 #include <nlohmann/json.hpp>
 
+#include "LinearCoupling.h"
 #include "handexo/core/Model.h"
 #include "handexo/core/PinJoint.h"
 #include "handexo/core/SystemBuilder.h"
-#include "LinearCoupling.h"
 #include "handexo/core/TwoAxisJoint.h"
 
 namespace handexo {
@@ -20,9 +19,11 @@ std::shared_ptr<const AttributeTable> GearTrain::attributes() {
     auto t = AttributeTable::forRecord<GearTrainSpec>();
     t->text("device", &GearTrainSpec::device)
         .doc("device name for the summary key independent_dofs_<device>");
-    t->text("form", &GearTrainSpec::form).choices({"coupler", "linear"})
-        .doc("coupler: Simbody's CoordinateCoupler; linear: the same equation as a direct "
-             "Constraint::Custom (cheaper per realize)");
+    t->text("form", &GearTrainSpec::form)
+        .choices({"coupler", "linear"})
+        .doc(
+            "coupler: Simbody's CoordinateCoupler; linear: the same equation as a direct "
+            "Constraint::Custom (cheaper per realize)");
     t->children("Mesh", &GearTrainSpec::meshes, mesh, "one pair of meshing gears");
     return t;
 }
@@ -45,7 +46,8 @@ void GearTrain::validate(Diagnostics& diagnostics) const {
         if (m.ratio == 0)
             diagnostics.error(m.where, typeName(), name(), "Mesh ratio must be non-zero");
         if (m.driver == m.driven)
-            diagnostics.error(m.where, typeName(), name(), "Mesh couples '" + m.driver + "' to itself");
+            diagnostics.error(m.where, typeName(), name(),
+                              "Mesh couples '" + m.driver + "' to itself");
     }
 }
 
@@ -56,10 +58,11 @@ void GearTrain::connect(ConnectContext& context) {
         for (const std::string* coordinate : {&m.driver, &m.driven}) {
             const Component* owner = context.findJointOfCoordinate(*coordinate);
             if (!owner) {
-                context.diagnostics().error(m.where, typeName(), name(),
-                                            "Mesh names coordinate '" + *coordinate +
-                                                "', which no joint of the model has");
-            } else if (std::find(m_joints.begin(), m_joints.end(), owner->name()) == m_joints.end()) {
+                context.diagnostics().error(
+                    m.where, typeName(), name(),
+                    "Mesh names coordinate '" + *coordinate + "', which no joint of the model has");
+            } else if (std::find(m_joints.begin(), m_joints.end(), owner->name()) ==
+                       m_joints.end()) {
                 m_joints.push_back(owner->name());
             }
         }
@@ -72,8 +75,9 @@ void GearTrain::addToSystem(SystemBuilder& builder) const {
         const CoordinateInfo& driven = builder.coordinate(m.driven);
         if (spec().form == "linear") {
             SimTK::Constraint::Custom coupling(new LinearCoupling(
-                builder.matter(), builder.matter().getMobilizedBody(driver.body), driver.qInMobilizer,
-                builder.matter().getMobilizedBody(driven.body), driven.qInMobilizer, m.ratio));
+                builder.matter(), builder.matter().getMobilizedBody(driver.body),
+                driver.qInMobilizer, builder.matter().getMobilizedBody(driven.body),
+                driven.qInMobilizer, m.ratio));
             builder.addConstraint(name(), coupling.getConstraintIndex());
             continue;
         }

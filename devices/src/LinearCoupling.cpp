@@ -9,19 +9,15 @@ using SimTK::Real;
 LinearCoupling::LinearCoupling(SimTK::SimbodyMatterSubsystem& matter,
                                const SimTK::MobilizedBody& driver, int driverQ,
                                const SimTK::MobilizedBody& driven, int drivenQ, double ratio)
-    : Implementation(matter, 1, 0, 0),
-      m_driverQ(driverQ),
-      m_drivenQ(drivenQ),
-      m_ratio(ratio) {
+    : Implementation(matter, 1, 0, 0), m_driverQ(driverQ), m_drivenQ(drivenQ), m_ratio(ratio) {
     m_driver = addConstrainedMobilizer(driver);
     m_driven = addConstrainedMobilizer(driven);
 }
 
 // perr = q_driven - ratio q_driver, and its first and second time derivatives
-void LinearCoupling::calcPositionErrors(const SimTK::State& s,
-                                        const Array_<SimTK::Transform, SimTK::ConstrainedBodyIndex>&,
-                                        const Array_<Real, ConstrainedQIndex>& q,
-                                        Array_<Real>& perr) const {
+void LinearCoupling::calcPositionErrors(
+    const SimTK::State& s, const Array_<SimTK::Transform, SimTK::ConstrainedBodyIndex>&,
+    const Array_<Real, ConstrainedQIndex>& q, Array_<Real>& perr) const {
     perr[0] = getOneQ(s, q, m_driven, m_drivenQ) - m_ratio * getOneQ(s, q, m_driver, m_driverQ);
 }
 

@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstdint>
-
 #include <nlohmann/json.hpp>
 
 #include "handexo/core/Model.h"
@@ -14,14 +13,18 @@ namespace handexo {
 std::shared_ptr<const AttributeTable> LoadCell::attributes() {
     using S = LoadCellSpec;
     auto t = AttributeTable::forRecord<S>();
-    t->reference("bushing", &S::bushing).required().refersTo("RingBushing")
+    t->reference("bushing", &S::bushing)
+        .required()
+        .refersTo("RingBushing")
         .doc("ring bushing whose ring carries the sensor");
     t->angles3("orientation", &S::orientation)
         .doc("sensor frame in the ring frame (z: perpendicular to the index part)");
     t->vec3("bias", &S::bias).unit("N").doc("offset added to every reading, sensor frame");
     t->vec3("noise", &S::noise).unit("N").doc("noise standard deviation per axis, sensor frame");
     t->integer("seed", &S::seed).doc("noise seed");
-    t->real("sample_rate", &S::sample_rate).unit("Hz").bounds(Bounds::positive())
+    t->real("sample_rate", &S::sample_rate)
+        .unit("Hz")
+        .bounds(Bounds::positive())
         .doc("sampling rate of the readings a controller gets");
     return t;
 }
@@ -32,14 +35,17 @@ void LoadCell::connect(ConnectContext& context) {
         if (n < 0) error(context.diagnostics(), "noise must be >= 0 N on every axis");
 }
 
-LoadCell::Handle LoadCell::bind(const Model& model) const { return bind(model.built()); }
+LoadCell::Handle LoadCell::bind(const Model& model) const {
+    return bind(model.built());
+}
 
 LoadCell::Handle LoadCell::bind(const SystemBuilder& built) const {
     return Handle(m_bushing->bind(built), spec());
 }
 
 Vec3 LoadCell::Handle::sensorToGround(const SimTK::State& state, const Vec3& v) const {
-    return m_bushing.ringFrameToGround(state, fromSimTK(bodyFixedXYZ(m_spec.orientation) * toSimTK(v)));
+    return m_bushing.ringFrameToGround(state,
+                                       fromSimTK(bodyFixedXYZ(m_spec.orientation) * toSimTK(v)));
 }
 
 Vec3 LoadCell::Handle::calcForce(const SimTK::State& state) const {
@@ -55,14 +61,17 @@ std::uint64_t mix(std::uint64_t x) {
     x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
     return x ^ (x >> 31);
 }
-double uniform(std::uint64_t key) { return (double(mix(key) >> 11) + 0.5) * 0x1.0p-53; }
+double uniform(std::uint64_t key) {
+    return (double(mix(key) >> 11) + 0.5) * 0x1.0p-53;
+}
 }  // namespace
 
 Vec3 LoadCell::Handle::noiseOf(long sample) const {
     Vec3 n{};
     for (int axis = 0; axis < 3; ++axis) {
         // Box-Muller on two uniforms keyed by (seed, sample, axis)
-        const std::uint64_t key = mix(std::uint64_t(m_spec.seed)) ^ mix(std::uint64_t(sample) * 3 + axis);
+        const std::uint64_t key =
+            mix(std::uint64_t(m_spec.seed)) ^ mix(std::uint64_t(sample) * 3 + axis);
         const double u1 = uniform(key), u2 = uniform(key ^ 0xD1B54A32D192ED03ull);
         n[axis] = m_spec.noise[axis] * std::sqrt(-2 * std::log(u1)) * std::cos(2 * M_PI * u2);
     }

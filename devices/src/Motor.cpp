@@ -1,7 +1,6 @@
 #include "handexo/devices/Motor.h"
 
 #include <cmath>
-
 #include <nlohmann/json.hpp>
 
 #include "handexo/core/Model.h"
@@ -29,8 +28,11 @@ class MotorImpl : public Force::Custom::Implementation {
 public:
     MotorImpl(const GeneralForceSubsystem& forces, const CoordinateInfo& coordinate,
               const MotorSpec& spec)
-        : m_forces(forces), m_body(coordinate.body), m_q(coordinate.qInMobilizer),
-          m_matter(forces.getMultibodySystem().getMatterSubsystem()), m_spec(spec) {}
+        : m_forces(forces),
+          m_body(coordinate.body),
+          m_q(coordinate.qInMobilizer),
+          m_matter(forces.getMultibodySystem().getMatterSubsystem()),
+          m_spec(spec) {}
 
     void attach(const MotorCommand* command) { m_command = command; }
 
@@ -56,8 +58,8 @@ public:
 
     void calcForce(const State& state, Vector_<SpatialVec>&, Vector_<SimTK::Vec3>&,
                    Vector& mobilityForces) const override {
-        m_matter.getMobilizedBody(m_body).applyOneMobilityForce(state, m_q, calcTorques(state).total,
-                                                                mobilityForces);
+        m_matter.getMobilizedBody(m_body).applyOneMobilityForce(
+            state, m_q, calcTorques(state).total, mobilityForces);
     }
     Real calcPotentialEnergy(const State&) const override { return 0; }
     bool dependsOnlyOnPositions() const override { return false; }
@@ -88,14 +90,22 @@ private:
 std::shared_ptr<const AttributeTable> Motor::attributes() {
     auto t = AttributeTable::forRecord<MotorSpec>();
     t->text("coordinate", &MotorSpec::coordinate).required().doc("the motor gear's coordinate");
-    t->real("torque_limit", &MotorSpec::torque_limit).unit("N*m").bounds(Bounds::positive())
+    t->real("torque_limit", &MotorSpec::torque_limit)
+        .unit("N*m")
+        .bounds(Bounds::positive())
         .doc("symmetric limit of the commanded torque (XM430-W350 stall torque at 12 V)");
-    t->real("damping", &MotorSpec::damping).unit("N*m*s/rad").bounds(Bounds::nonNegative())
+    t->real("damping", &MotorSpec::damping)
+        .unit("N*m*s/rad")
+        .bounds(Bounds::nonNegative())
         .doc("viscous damping felt when back-driven");
-    t->real("coulomb_friction", &MotorSpec::coulomb_friction).unit("N*m")
-        .bounds(Bounds::nonNegative()).doc("smooth Coulomb friction torque");
-    t->real("friction_transition_speed", &MotorSpec::friction_transition_speed).unit("rad/s")
-        .bounds(Bounds::positive()).doc("speed over which the friction reaches 76% of its value");
+    t->real("coulomb_friction", &MotorSpec::coulomb_friction)
+        .unit("N*m")
+        .bounds(Bounds::nonNegative())
+        .doc("smooth Coulomb friction torque");
+    t->real("friction_transition_speed", &MotorSpec::friction_transition_speed)
+        .unit("rad/s")
+        .bounds(Bounds::positive())
+        .doc("speed over which the friction reaches 76% of its value");
     return t;
 }
 
@@ -120,16 +130,26 @@ void Motor::attachCommand(SystemBuilder& builder, const std::string& motor,
     impl->attach(command);
 }
 
-Motor::Handle Motor::bind(const Model& model) const { return bind(model.built()); }
+Motor::Handle Motor::bind(const Model& model) const {
+    return bind(model.built());
+}
 
 Motor::Handle Motor::bind(const SystemBuilder& built) const {
     return Handle(&dynamic_cast<const MotorImpl&>(*built.customForce(name())));
 }
 
-MotorTorques Motor::Handle::calcTorques(const State& state) const { return m_impl->calcTorques(state); }
-void Motor::Handle::setDamping(State& state, double b) const { m_impl->setDamping(state, b); }
-void Motor::Handle::setCoulombFriction(State& state, double f) const { m_impl->setFriction(state, f); }
-double Motor::Handle::getDamping(const State& state) const { return m_impl->getDamping(state); }
+MotorTorques Motor::Handle::calcTorques(const State& state) const {
+    return m_impl->calcTorques(state);
+}
+void Motor::Handle::setDamping(State& state, double b) const {
+    m_impl->setDamping(state, b);
+}
+void Motor::Handle::setCoulombFriction(State& state, double f) const {
+    m_impl->setFriction(state, f);
+}
+double Motor::Handle::getDamping(const State& state) const {
+    return m_impl->getDamping(state);
+}
 double Motor::Handle::getCoulombFriction(const State& state) const {
     return m_impl->getFriction(state);
 }

@@ -11,17 +11,24 @@ namespace handexo {
 std::shared_ptr<const AttributeTable> RingBushing::attributes() {
     using S = RingBushingSpec;
     auto t = AttributeTable::forRecord<S>();
-    t->reference("ring_body", &S::ring_body).required().refersTo("Body")
+    t->reference("ring_body", &S::ring_body)
+        .required()
+        .refersTo("Body")
         .doc("exoskeleton part that carries the ring");
-    t->vec3("ring_location", &S::ring_location).unit("m")
+    t->vec3("ring_location", &S::ring_location)
+        .unit("m")
         .doc("ring centre in the ring body's frame");
     t->angles3("ring_orientation", &S::ring_orientation)
         .doc("ring frame in the ring body (x: soft, along the finger; y, z: lateral)");
-    t->reference("finger_body", &S::finger_body).required().refersTo("Body")
+    t->reference("finger_body", &S::finger_body)
+        .required()
+        .refersTo("Body")
         .doc("phalanx inside the ring (its station is placed at the ring centre at assembly)");
-    t->text("axes_on", &S::axes_on).choices({"ring", "finger"})
-        .doc("body the spring axes turn with: the ring (a rigid ring) or the finger (the finger "
-             "slides along itself inside a padded ring)");
+    t->text("axes_on", &S::axes_on)
+        .choices({"ring", "finger"})
+        .doc(
+            "body the spring axes turn with: the ring (a rigid ring) or the finger (the finger "
+            "slides along itself inside a padded ring)");
     t->vec3("stiffness", &S::stiffness).unit("N/m").doc("kx ky kz along the ring frame's axes");
     t->vec3("damping", &S::damping).unit("N*s/m").doc("cx cy cz along the ring frame's axes");
     return t;
@@ -62,7 +69,9 @@ void RingBushing::initState(const Model& model, SimTK::State& state) const {
     implOf(model, name()).placeFingerStation(state);
 }
 
-RingBushing::Handle RingBushing::bind(const Model& model) const { return bind(model.built()); }
+RingBushing::Handle RingBushing::bind(const Model& model) const {
+    return bind(model.built());
+}
 
 RingBushing::Handle RingBushing::bind(const SystemBuilder& built) const {
     return Handle(&implOf(built, name()));

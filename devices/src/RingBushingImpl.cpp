@@ -29,8 +29,7 @@ void RingBushingImpl::realizeTopology(State& state) const {
     m_stiffnessIndex = allocateDiscrete(m_forces, state, Stage::Instance, m_defaultStiffness);
     m_dampingIndex = allocateDiscrete(m_forces, state, Stage::Instance, m_defaultDamping);
     m_stationIndex = allocateDiscrete(m_forces, state, Stage::Instance, SimTK::Vec3(0));
-    m_fingerFrameIndex =
-        allocateDiscrete(m_forces, state, Stage::Instance, SimTK::Quaternion());
+    m_fingerFrameIndex = allocateDiscrete(m_forces, state, Stage::Instance, SimTK::Quaternion());
     m_energyIndex = m_forces.allocateZ(state, Vector(1, 0.0));
 }
 
@@ -48,8 +47,8 @@ RingBushingImpl::Kinematics RingBushingImpl::calcKinematics(const State& state) 
     k.d = ~R_GF * r_G;
     const SimTK::Vec3 v_GS = finger.findStationVelocityInGround(state, k.p_PS);
     const SimTK::Vec3 v_GR = ring.findStationVelocityInGround(state, m_X_RF.p());
-    const SimTK::Vec3& w_GF = m_frameOnFinger ? finger.getBodyAngularVelocity(state)
-                                              : ring.getBodyAngularVelocity(state);
+    const SimTK::Vec3& w_GF =
+        m_frameOnFinger ? finger.getBodyAngularVelocity(state) : ring.getBodyAngularVelocity(state);
     // rate seen from the frame: relative velocity less the frame's rotation
     k.dDot = ~R_GF * (v_GS - v_GR - w_GF % r_G);
     // the two application points: on the frame's body, the point coincident with the other one

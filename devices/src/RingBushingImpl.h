@@ -10,8 +10,7 @@ class RingBushingImpl : public SimTK::Force::Custom::Implementation {
 public:
     RingBushingImpl(const SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& ring,
                     const SimTK::Transform& X_RF, const SimTK::MobilizedBody& finger,
-                    const SimTK::Vec3& stiffness, const SimTK::Vec3& damping,
-                    bool frameOnFinger);
+                    const SimTK::Vec3& stiffness, const SimTK::Vec3& damping, bool frameOnFinger);
 
     void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                    SimTK::Vector_<SimTK::Vec3>& particleForces,

@@ -1,9 +1,8 @@
 #include "handexo/studies/HybridStudy.h"
 
+#include <Eigen/Dense>
 #include <chrono>
 #include <cmath>
-
-#include <Eigen/Dense>
 
 #include "StudyIntegrator.h"
 #include "StudySummary.h"
@@ -27,20 +26,25 @@ template <class T>
 const T& single(const Model& model, const std::string& what) {
     const auto all = model.componentsOf<T>();
     if (all.size() != 1)
-        throw InputError(SourceLocation{model.spec().sourceFile, 0}, "", "",
-                         "a study needs exactly one " + what + " (found " +
-                             std::to_string(all.size()) + ")");
+        throw InputError(
+            SourceLocation{model.spec().sourceFile, 0}, "", "",
+            "a study needs exactly one " + what + " (found " + std::to_string(all.size()) + ")");
     return *all.front();
 }
 
 // 0 = solved, as the table documents
 double statusCode(LoadSharingStatus s) {
     switch (s) {
-        case LoadSharingStatus::Solved: return 0;
-        case LoadSharingStatus::SolvedToAcceptableLevel: return 1;
-        case LoadSharingStatus::MaxIterations: return 2;
-        case LoadSharingStatus::Failed: return 3;
-        case LoadSharingStatus::NotSolved: return 4;
+        case LoadSharingStatus::Solved:
+            return 0;
+        case LoadSharingStatus::SolvedToAcceptableLevel:
+            return 1;
+        case LoadSharingStatus::MaxIterations:
+            return 2;
+        case LoadSharingStatus::Failed:
+            return 3;
+        case LoadSharingStatus::NotSolved:
+            return 4;
     }
     return 4;
 }
@@ -55,11 +59,11 @@ struct HybridStudy::Parts {
     const Motor* motor = nullptr;
     const LoadCell* cell = nullptr;
     std::vector<const HillMuscle*> muscles;
-    std::vector<std::string> coordinates;     // load-sharing coordinates
-    std::vector<SimTK::UIndex> coordinateU;   // their u slots
-    std::vector<bool> lagged;                 // muscle pulls on a free body
-    std::vector<bool> flexor;                 // muscle's MCP flexion moment arm > 0 at the start
-    std::string driven;                       // the first prescribed coordinate (mcp_flexion)
+    std::vector<std::string> coordinates;    // load-sharing coordinates
+    std::vector<SimTK::UIndex> coordinateU;  // their u slots
+    std::vector<bool> lagged;                // muscle pulls on a free body
+    std::vector<bool> flexor;                // muscle's MCP flexion moment arm > 0 at the start
+    std::string driven;                      // the first prescribed coordinate (mcp_flexion)
 };
 
 HybridStudy::HybridStudy(const Model& model) : m_parts(std::make_unique<Parts>()) {
@@ -83,10 +87,11 @@ HybridStudy::HybridStudy(const Model& model) : m_parts(std::make_unique<Parts>()
     const SimTK::State& s = model.initialState();
     p.coordinates = p.sharing->coordinateList();
     for (const auto& name : p.coordinates) {
-        if (!built.hasCoordinate(name) ||
-            std::find(prescribedNames.begin(), prescribedNames.end(), name) == prescribedNames.end())
-            throw InputError(SourceLocation{model.spec().sourceFile, 0}, "LoadSharing", "",
-                             "coordinate '" + name + "' is not a prescribed coordinate of the model");
+        if (!built.hasCoordinate(name) || std::find(prescribedNames.begin(), prescribedNames.end(),
+                                                    name) == prescribedNames.end())
+            throw InputError(
+                SourceLocation{model.spec().sourceFile, 0}, "LoadSharing", "",
+                "coordinate '" + name + "' is not a prescribed coordinate of the model");
         p.coordinateU.push_back(built.uIndex(s, name));
     }
     for (const HillMuscle* m : p.muscles) {
@@ -134,7 +139,8 @@ StudyRun HybridStudy::run(const SimTK::State& initial,
     options.ipopt.tolerance = p.sharing->tolerance;
     options.ipopt.maxIterations = p.sharing->max_iterations;
     options.direct.maxIterations = p.sharing->max_iterations;
-    const std::unique_ptr<LoadSharingSolver> solver = makeLoadSharingSolver(p.sharing->solver, options);
+    const std::unique_ptr<LoadSharingSolver> solver =
+        makeLoadSharingSolver(p.sharing->solver, options);
     LoadSharingProblem problem(Eigen::MatrixXd::Zero(nc, nm), Eigen::VectorXd::Zero(nm),
                                Eigen::VectorXd::Zero(nc));
     problem.setExponent(p.sharing->p);
@@ -144,13 +150,14 @@ StudyRun HybridStudy::run(const SimTK::State& initial,
     LoadSharingResult result;
 
     // the table's columns
-    std::vector<std::string> columns = {"time",        "mcp_flexion",        "mcp_flexion_speed",
-                                        "motor_angle", "motor_speed",        "desired_motor_angle",
-                                        "motor_torque", "ring_force_x",      "ring_force_y",
+    std::vector<std::string> columns = {"time",         "mcp_flexion",  "mcp_flexion_speed",
+                                        "motor_angle",  "motor_speed",  "desired_motor_angle",
+                                        "motor_torque", "ring_force_x", "ring_force_y",
                                         "ring_force_z"};
     columns[1] = p.driven;
     columns[2] = p.driven + "_speed";
-    for (const char* axis : {"x", "y", "z"}) columns.push_back(std::string("ring_deflection_") + axis);
+    for (const char* axis : {"x", "y", "z"})
+        columns.push_back(std::string("ring_deflection_") + axis);
     for (const auto& c : p.coordinates) columns.push_back("id_torque_" + c);
     for (const auto& c : p.coordinates) columns.push_back("residual_" + c);
     for (const auto* m : p.muscles) columns.push_back("activation_" + m->name());
@@ -204,8 +211,8 @@ StudyRun HybridStudy::run(const SimTK::State& initial,
             // the force-velocity extrapolation can dip below zero at extreme shortening speeds
             fmax[i] = std::max(0.0, p.muscles[i]->calcMaxActiveForce(geometry[i].length,
                                                                      geometry[i].lengtheningSpeed));
-            const FiberState fiber = p.muscles[i]->calcFiberState(geometry[i].length,
-                                                                  geometry[i].lengtheningSpeed);
+            const FiberState fiber =
+                p.muscles[i]->calcFiberState(geometry[i].length, geometry[i].lengtheningSpeed);
             passive[i] = p.muscles[i]->calcPassiveForce(fiber);
             for (int k = 0; k < nc; ++k)
                 R(k, i) = spans[i][k] >= 0 ? geometry[i].momentArms[spans[i][k]] : 0.0;

@@ -1,7 +1,6 @@
 #include "handexo/studies/PrescribedCoordinate.h"
 
 #include <filesystem>
-
 #include <nlohmann/json.hpp>
 
 #include "handexo/core/Model.h"
@@ -26,7 +25,8 @@ public:
     void calcPrescribedPosition(const SimTK::State& s, int nq, SimTK::Real* q) const override {
         q[0] = m_trajectory->value(s.getTime());
     }
-    void calcPrescribedPositionDot(const SimTK::State& s, int nq, SimTK::Real* qDot) const override {
+    void calcPrescribedPositionDot(const SimTK::State& s, int nq,
+                                   SimTK::Real* qDot) const override {
         qDot[0] = m_trajectory->velocity(s.getTime());
     }
     void calcPrescribedPositionDotDot(const SimTK::State& s, int nq,
@@ -44,13 +44,17 @@ std::shared_ptr<const AttributeTable> PrescribedCoordinate::attributes() {
     using S = PrescribedCoordinateSpec;
     auto t = AttributeTable::forRecord<S>();
     t->text("coordinate", &S::coordinate).required().doc("coordinate to prescribe (a pin's)");
-    t->text("shape", &S::shape).choices({"constant", "raised_cosine", "file"})
+    t->text("shape", &S::shape)
+        .choices({"constant", "raised_cosine", "file"})
         .doc("constant, raised_cosine (closing-opening cycles) or file (spline through a table)");
     t->angle("offset", &S::offset).doc("constant value, or the base of the raised cosine");
     t->angle("amplitude", &S::amplitude).doc("rise of the raised cosine");
-    t->real("period", &S::period).unit("s").bounds(Bounds::positive())
+    t->real("period", &S::period)
+        .unit("s")
+        .bounds(Bounds::positive())
         .doc("duration of one closing-opening cycle");
-    t->integer("cycles", &S::cycles).bounds(Bounds::nonNegative())
+    t->integer("cycles", &S::cycles)
+        .bounds(Bounds::nonNegative())
         .doc("number of cycles (0: repeat for ever)");
     t->real("start_time", &S::start_time).unit("s").doc("time the first cycle starts");
     t->text("file", &S::file).doc("CSV or .sto table for shape=\"file\" (relative to this file)");
@@ -85,8 +89,8 @@ void PrescribedCoordinate::connect(ConnectContext& context) {
             const Table table = readTable(path.string());
             const std::string column = s.column.empty() ? s.coordinate : s.column;
             if (table.find("time") < 0 || table.find(column) < 0) {
-                error(context.diagnostics(), "table '" + path.string() + "' needs columns 'time' and '" +
-                                                 column + "'");
+                error(context.diagnostics(),
+                      "table '" + path.string() + "' needs columns 'time' and '" + column + "'");
                 return;
             }
             std::vector<double> q = table.column(column);

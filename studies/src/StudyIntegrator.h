@@ -1,9 +1,9 @@
 #pragma once
 // The integrator a <Study> asks for.
 
-#include <memory>
-
 #include <Simbody.h>
+
+#include <memory>
 
 #include "handexo/studies/StudySettings.h"
 

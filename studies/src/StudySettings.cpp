@@ -10,18 +10,26 @@ std::shared_ptr<const AttributeTable> StudySettings::attributes() {
     using S = StudySettingsSpec;
     auto t = AttributeTable::forRecord<S>();
     t->real("duration", &S::duration).unit("s").bounds(Bounds::positive()).doc("simulated time");
-    t->real("report_interval", &S::report_interval).unit("s").bounds(Bounds::positive())
+    t->real("report_interval", &S::report_interval)
+        .unit("s")
+        .bounds(Bounds::positive())
         .doc("time between table rows (each with one load-sharing solve)");
     t->text("integrator", &S::integrator)
         .choices({"rk_merson", "rk3", "rk_feldberg", "semi_explicit_euler2", "cpodes"})
         .doc("Simbody integrator");
-    t->real("accuracy", &S::accuracy).bounds(Bounds::positive())
+    t->real("accuracy", &S::accuracy)
+        .bounds(Bounds::positive())
         .doc("relative accuracy of error-controlled integration");
-    t->real("fixed_step", &S::fixed_step).unit("s").bounds(Bounds::nonNegative())
+    t->real("fixed_step", &S::fixed_step)
+        .unit("s")
+        .bounds(Bounds::nonNegative())
         .doc("fixed step size; 0 uses error control");
-    t->real("oscillation_window", &S::oscillation_window).unit("s").bounds(Bounds::positive())
+    t->real("oscillation_window", &S::oscillation_window)
+        .unit("s")
+        .bounds(Bounds::positive())
         .doc("moving-average window that separates motion from oscillation in the ring force");
-    t->real("oscillation_threshold", &S::oscillation_threshold).bounds(Bounds::positive())
+    t->real("oscillation_threshold", &S::oscillation_threshold)
+        .bounds(Bounds::positive())
         .doc("oscillation_index above which the run is reported as oscillating");
     return t;
 }
@@ -43,7 +51,8 @@ std::vector<std::string> LoadSharingSettingsSpec::coordinateList() const {
 std::shared_ptr<const AttributeTable> LoadSharingSettings::attributes() {
     using S = LoadSharingSettingsSpec;
     auto t = AttributeTable::forRecord<S>();
-    t->text("solver", &S::solver).choices(getLoadSharingSolverNames())
+    t->text("solver", &S::solver)
+        .choices(getLoadSharingSolverNames())
         .doc("auto: direct QP when p = 2, Ipopt otherwise");
     t->real("p", &S::p).bounds({1, 1e9, true, true}).doc("activation exponent of eq. 3");
     t->real("w", &S::w).bounds(Bounds::nonNegative()).doc("residual weight of eq. 3");
@@ -51,7 +60,8 @@ std::shared_ptr<const AttributeTable> LoadSharingSettings::attributes() {
     t->boolean("include_passive", &S::include_passive)
         .doc("count passive fibre forces in the muscle moments");
     t->real("tolerance", &S::tolerance).bounds(Bounds::positive()).doc("Ipopt tolerance (tol)");
-    t->integer("max_iterations", &S::max_iterations).bounds({1, 1e9, true, true})
+    t->integer("max_iterations", &S::max_iterations)
+        .bounds({1, 1e9, true, true})
         .doc("iteration limit per frame");
     t->text("coordinates", &S::coordinates)
         .doc("space-separated coordinates whose ID torques the muscles balance");

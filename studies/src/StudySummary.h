@@ -1,10 +1,9 @@
 #pragma once
 // The summary.json of a run, computed from its table.
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "handexo/core/Table.h"
 
@@ -16,7 +15,7 @@ struct StudySummaryInputs {
     int failures = 0;                  // frames whose load sharing did not converge
     double oscillationWindow = 0.15;   // s
     double oscillationThreshold = 0.1;
-    double wallTime = 0;               // s
+    double wallTime = 0;  // s
 };
 
 /// High-frequency content of a signal: the RMS of its difference from a centred moving average

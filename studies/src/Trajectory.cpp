@@ -38,7 +38,8 @@ SplineTrajectory::SplineTrajectory(std::vector<double> times, std::vector<double
     : m_t(std::move(times)), m_q(std::move(values)) {
     const std::size_t n = m_t.size();
     if (n < 2 || m_q.size() != n)
-        throw std::invalid_argument("spline: needs at least two (time, value) samples of equal count");
+        throw std::invalid_argument(
+            "spline: needs at least two (time, value) samples of equal count");
     for (std::size_t i = 1; i < n; ++i)
         if (!(m_t[i] > m_t[i - 1]))
             throw std::invalid_argument("spline: times must increase strictly (sample " +

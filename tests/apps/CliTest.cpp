@@ -1,14 +1,13 @@
 // The handexo command as a user runs it: exit codes, messages on stderr, output on stdout.
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
-
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 namespace fs = std::filesystem;
 
@@ -25,7 +24,8 @@ CommandResult handexo(const std::string& args) {
     fs::create_directories(dir);
     // per-test files: ctest runs the tests in parallel processes
     const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    const std::string out = (dir / (test + ".out")).string(), err = (dir / (test + ".err")).string();
+    const std::string out = (dir / (test + ".out")).string(),
+                      err = (dir / (test + ".err")).string();
     const std::string command = std::string(HANDEXO_EXE) + " " + args + " >" + out + " 2>" + err;
     CommandResult r;
     const int status = std::system(command.c_str());
@@ -38,7 +38,9 @@ CommandResult handexo(const std::string& args) {
     return r;
 }
 
-std::string model(const std::string& name) { return std::string(HANDEXO_MODELS_DIR) + "/" + name; }
+std::string model(const std::string& name) {
+    return std::string(HANDEXO_MODELS_DIR) + "/" + name;
+}
 
 fs::path writeModel(const std::string& name, const std::string& text) {
     const fs::path p = fs::temp_directory_path() / "handexo_cli_test" / name;
@@ -115,7 +117,8 @@ TEST(Cli, RunWritesTheTableTwiceAndTheSummary) {
     for (char& c : stoHeader)
         if (c == '\t') c = ',';
     EXPECT_EQ(csvHeader, stoHeader);
-    EXPECT_EQ(csvHeader.rfind("time,mcp_flexion,mcp_flexion_speed,motor_angle,", 0), 0u) << csvHeader;
+    EXPECT_EQ(csvHeader.rfind("time,mcp_flexion,mcp_flexion_speed,motor_angle,", 0), 0u)
+        << csvHeader;
     std::stringstream text;
     text << std::ifstream(out / "summary.json").rdbuf();
     const auto summary = nlohmann::json::parse(text.str());

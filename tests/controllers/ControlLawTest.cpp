@@ -1,8 +1,8 @@
-#include "handexo/controllers/ControlLaw.h"
+#include <gtest/gtest.h>
 
 #include <cmath>
 
-#include <gtest/gtest.h>
+#include "handexo/controllers/ControlLaw.h"
 
 using namespace handexo;
 

@@ -1,9 +1,8 @@
 // Controllers running inside a Simbody system.
 
-#include "handexo/controllers/Controller.h"
-
 #include <gtest/gtest.h>
 
+#include "handexo/controllers/Controller.h"
 #include "handexo/controllers/Controllers.h"
 #include "handexo/core/Model.h"
 #include "handexo/core/SystemBuilder.h"
@@ -30,11 +29,15 @@ std::string rig(const std::string& ring, const std::string& controller) {
            "<Body name=\"part\" mass=\"0.01\" inertia=\"1e-4 1e-4 1e-4 0 0 0\"/>\n"
            "<PinJoint name=\"pin\" parent=\"ground\" child=\"part\" coordinate=\"motor_angle\"/>\n"
            "<Body name=\"finger\" mass=\"0.01\" inertia=\"1e-6 1e-6 1e-6 0 0 0\"/>\n"
-           "<WeldJoint name=\"w\" parent=\"ground\" child=\"finger\" location_in_parent=\"0.03 0 0\"/>\n"
+           "<WeldJoint name=\"w\" parent=\"ground\" child=\"finger\" location_in_parent=\"0.03 0 "
+           "0\"/>\n"
            "<Motor name=\"motor\" coordinate=\"motor_angle\"/>\n"
            "<RingBushing name=\"ring\" ring_body=\"part\" finger_body=\"finger\" "
-           "ring_location=\"0.03 0 0\" " + ring + "/>\n"
-           "<LoadCell name=\"load_cell\" bushing=\"ring\"/>\n" + controller + "\n</handexo>\n";
+           "ring_location=\"0.03 0 0\" " +
+           ring +
+           "/>\n"
+           "<LoadCell name=\"load_cell\" bushing=\"ring\"/>\n" +
+           controller + "\n</handexo>\n";
 }
 
 const char* kNoRing = "stiffness=\"0 0 0\" damping=\"0 0 0\"";
@@ -52,9 +55,10 @@ double runTo(const Model& model, SimTK::State s, double t) {
 
 TEST(PDController, SingleInertiaFollowsTheClosedForm) {
     const auto r = registry();
-    Model model(readModelString(rig(kNoRing, "<PDController name=\"pd\" ring_gear=\"motor_angle\" "
-                                              "gear_ratio=\"1\" kp=\"0.04\" kd=\"0.002\" "
-                                              "target_angle=\"0.5\"/>"),
+    Model model(readModelString(rig(kNoRing,
+                                    "<PDController name=\"pd\" ring_gear=\"motor_angle\" "
+                                    "gear_ratio=\"1\" kp=\"0.04\" kd=\"0.002\" "
+                                    "target_angle=\"0.5\"/>"),
                                 r),
                 r);
     // I q'' + kd q' + kp q = kp q_d: underdamped, w0 = 20 rad/s, zeta = 0.5
@@ -63,16 +67,18 @@ TEST(PDController, SingleInertiaFollowsTheClosedForm) {
     const double wd = w0 * std::sqrt(1 - zeta * zeta);
     for (double t : {0.05, 0.1, 0.3}) {
         const double expected =
-            qd * (1 - std::exp(-zeta * w0 * t) *
-                          (std::cos(wd * t) + zeta / std::sqrt(1 - zeta * zeta) * std::sin(wd * t)));
+            qd *
+            (1 - std::exp(-zeta * w0 * t) *
+                     (std::cos(wd * t) + zeta / std::sqrt(1 - zeta * zeta) * std::sin(wd * t)));
         EXPECT_NEAR(runTo(model, model.initialState(), t), expected, 1e-7) << "t = " << t;
     }
 }
 
 TEST(PDController, ParametersAreStateValues) {
     const auto r = registry();
-    Model model(readModelString(rig(kNoRing, "<PDController name=\"pd\" ring_gear=\"motor_angle\" "
-                                              "gear_ratio=\"1\" kp=\"0.04\" target_angle=\"0.5\"/>"),
+    Model model(readModelString(rig(kNoRing,
+                                    "<PDController name=\"pd\" ring_gear=\"motor_angle\" "
+                                    "gear_ratio=\"1\" kp=\"0.04\" target_angle=\"0.5\"/>"),
                                 r),
                 r);
     const auto pd = model.findComponentAs<Controller>("pd")->bind(model);
@@ -85,9 +91,10 @@ TEST(PDController, ParametersAreStateValues) {
 
 TEST(AdmittanceController, WithTheRingForceOffNothingMoves) {
     const auto r = registry();
-    Model model(readModelString(rig(kNoRing, "<AdmittanceController name=\"adm\" "
-                                              "ring_gear=\"motor_angle\" gear_ratio=\"1\" m=\"0.01\" "
-                                              "c=\"0.01\" kp=\"1\"/>"),
+    Model model(readModelString(rig(kNoRing,
+                                    "<AdmittanceController name=\"adm\" "
+                                    "ring_gear=\"motor_angle\" gear_ratio=\"1\" m=\"0.01\" "
+                                    "c=\"0.01\" kp=\"1\"/>"),
                                 r),
                 r);
     EXPECT_NEAR(runTo(model, model.initialState(), 0.5), 0, 1e-12);
@@ -96,8 +103,9 @@ TEST(AdmittanceController, WithTheRingForceOffNothingMoves) {
 TEST(AdmittanceController, AHugeMassHoldsTheStartingAngle) {
     const auto r = registry();
     // the ring pulls (a deflected finger would), but the virtual point barely moves
-    Model model(readModelString(rig("", "<AdmittanceController name=\"adm\" ring_gear=\"motor_angle\" "
-                                        "gear_ratio=\"1\" m=\"1e9\" c=\"0\" kp=\"1\"/>"),
+    Model model(readModelString(rig("",
+                                    "<AdmittanceController name=\"adm\" ring_gear=\"motor_angle\" "
+                                    "gear_ratio=\"1\" m=\"1e9\" c=\"0\" kp=\"1\"/>"),
                                 r),
                 r);
     SimTK::State s = model.initialState();
@@ -107,15 +115,17 @@ TEST(AdmittanceController, AHugeMassHoldsTheStartingAngle) {
     SimTK::TimeStepper stepper(model.system(), integrator);
     stepper.initialize(s);
     stepper.stepTo(0.3);
-    const auto report = model.findComponentAs<Controller>("adm")->bind(model).calcReport(integrator.getState());
+    const auto report =
+        model.findComponentAs<Controller>("adm")->bind(model).calcReport(integrator.getState());
     EXPECT_NEAR(report.desiredAngle, 0, 1e-9);
 }
 
 TEST(PDController, SampledLoopHoldsTheTorqueBetweenSamples) {
     const auto r = registry();
-    Model model(readModelString(rig(kNoRing, "<PDController name=\"pd\" ring_gear=\"motor_angle\" "
-                                              "gear_ratio=\"1\" kp=\"0.04\" target_angle=\"0.5\" "
-                                              "sample_rate=\"155\"/>"),
+    Model model(readModelString(rig(kNoRing,
+                                    "<PDController name=\"pd\" ring_gear=\"motor_angle\" "
+                                    "gear_ratio=\"1\" kp=\"0.04\" target_angle=\"0.5\" "
+                                    "sample_rate=\"155\"/>"),
                                 r),
                 r);
     const auto motor = model.findComponentAs<Motor>("motor")->bind(model);
@@ -140,10 +150,11 @@ TEST(AdmittanceController, SampledLoopUsesReadingsDelaySecondsOld) {
     const auto r = registry();
     // the virtual point's speed after a few samples, with and without a two-sample delay
     auto speedsAfter = [&](const std::string& delay) {
-        Model model(readModelString(rig("", "<AdmittanceController name=\"adm\" "
-                                            "ring_gear=\"motor_angle\" gear_ratio=\"1\" m=\"0.01\" "
-                                            "c=\"0\" kp=\"0\" sample_rate=\"100\" delay=\"" +
-                                                delay + "\"/>"),
+        Model model(readModelString(rig("",
+                                        "<AdmittanceController name=\"adm\" "
+                                        "ring_gear=\"motor_angle\" gear_ratio=\"1\" m=\"0.01\" "
+                                        "c=\"0\" kp=\"0\" sample_rate=\"100\" delay=\"" +
+                                            delay + "\"/>"),
                                     r),
                     r);
         const auto adm = model.findComponentAs<Controller>("adm")->bind(model);

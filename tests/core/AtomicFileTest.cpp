@@ -1,10 +1,10 @@
-#include "handexo/core/AtomicFile.h"
+#include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
-#include <gtest/gtest.h>
+#include "handexo/core/AtomicFile.h"
 
 using namespace handexo;
 namespace fs = std::filesystem;
@@ -12,9 +12,10 @@ namespace fs = std::filesystem;
 namespace {
 // one directory per test: ctest runs tests in parallel processes
 fs::path freshDir() {
-    const fs::path dir = fs::temp_directory_path() /
-                         ("handexo_atomic_" + std::string(::testing::UnitTest::GetInstance()
-                                                              ->current_test_info()->name()));
+    const fs::path dir =
+        fs::temp_directory_path() /
+        ("handexo_atomic_" +
+         std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir);
     fs::create_directories(dir);
     return dir;

@@ -1,8 +1,8 @@
-#include "handexo/core/Attribute.h"
+#include <gtest/gtest.h>
 
 #include <cmath>
 
-#include <gtest/gtest.h>
+#include "handexo/core/Attribute.h"
 
 using namespace handexo;
 

@@ -1,8 +1,7 @@
-#include "handexo/core/Body.h"
-
 #include <gtest/gtest.h>
 
 #include "CoreTestUtil.h"
+#include "handexo/core/Body.h"
 #include "handexo/core/SystemBuilder.h"
 
 using namespace handexo;

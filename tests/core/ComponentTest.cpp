@@ -1,8 +1,7 @@
-#include "handexo/core/Component.h"
-
 #include <gtest/gtest.h>
 
 #include "CoreTestUtil.h"
+#include "handexo/core/Component.h"
 
 using namespace handexo;
 

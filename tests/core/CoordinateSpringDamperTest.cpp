@@ -1,10 +1,9 @@
-#include "handexo/core/CoordinateSpringDamper.h"
+#include <gtest/gtest.h>
 
 #include <cmath>
 
-#include <gtest/gtest.h>
-
 #include "CoreTestUtil.h"
+#include "handexo/core/CoordinateSpringDamper.h"
 #include "handexo/core/SystemBuilder.h"
 
 using namespace handexo;
@@ -28,8 +27,9 @@ TEST(CoordinateSpringDamper, DampedRotorFollowsItsClosedForm) {
     for (double t : {0.05, 0.2}) {
         stepper.stepTo(t);
         const double expected =
-            q0 * (1 - std::exp(-zeta * w0 * t) *
-                          (std::cos(wd * t) + zeta / std::sqrt(1 - zeta * zeta) * std::sin(wd * t)));
+            q0 *
+            (1 - std::exp(-zeta * w0 * t) *
+                     (std::cos(wd * t) + zeta / std::sqrt(1 - zeta * zeta) * std::sin(wd * t)));
         EXPECT_NEAR(integrator.getState().getQ()[0], expected, 1e-7) << t;
     }
 }
@@ -42,7 +42,8 @@ TEST(CoordinateSpringDamper, NamesAKnownCoordinate) {
         "<CoordinateSpringDamper name=\"passive\" coordinate=\"pni\" damping=\"-1\"/>");
     const std::string message =
         test::inputErrorOf([&] { Model m(readModelString(xml, r, "m.xml"), r); });
-    EXPECT_NE(message.find("m.xml:4: error: CoordinateSpringDamper 'passive': damping must be >= 0"),
-              std::string::npos)
+    EXPECT_NE(
+        message.find("m.xml:4: error: CoordinateSpringDamper 'passive': damping must be >= 0"),
+        std::string::npos)
         << message;
 }

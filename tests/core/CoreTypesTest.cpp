@@ -1,8 +1,8 @@
 // Round trip of every registered core type: spec -> XML -> spec gives the same spec.
 
-#include <set>
-
 #include <gtest/gtest.h>
+
+#include <set>
 
 #include "CoreTestUtil.h"
 #include "handexo/core/Body.h"
@@ -17,9 +17,9 @@ using namespace handexo;
 
 TEST(CoreTypes, RegistersEveryCoreType) {
     const auto r = test::coreRegistry();
-    EXPECT_EQ(r.tags(), (std::vector<std::string>{"Body", "CoordinateSpringDamper", "Gravity",
-                                                  "Marker", "PinJoint", "TwoAxisJoint",
-                                                  "WeldJoint"}));
+    EXPECT_EQ(r.tags(),
+              (std::vector<std::string>{"Body", "CoordinateSpringDamper", "Gravity", "Marker",
+                                        "PinJoint", "TwoAxisJoint", "WeldJoint"}));
 }
 
 TEST(CoreTypes, EveryTypeRoundTripsThroughXml) {
@@ -82,7 +82,8 @@ TEST(CoreTypes, EveryTypeRoundTripsThroughXml) {
         EXPECT_TRUE(sameSpec(r, spec.at(i), back.at(i))) << spec.at(i).name << "\n" << xml;
         covered.insert(spec.at(i).typeName());
     }
-    EXPECT_EQ(covered.size(), r.tags().size()) << "a registered type is missing from the round trip";
+    EXPECT_EQ(covered.size(), r.tags().size())
+        << "a registered type is missing from the round trip";
     // and a changed value is noticed
     static_cast<PinJointSpec&>(*back.upd("p")).default_value = 0.31;
     EXPECT_FALSE(sameSpec(r, spec.at(1), back.at(1)));

@@ -1,6 +1,6 @@
-#include "handexo/core/Diagnostics.h"
-
 #include <gtest/gtest.h>
+
+#include "handexo/core/Diagnostics.h"
 
 using namespace handexo;
 
@@ -27,16 +27,18 @@ TEST(Diagnostics, CollectsUpToTheLimitAndThrowsThemAll) {
         FAIL() << "expected InputError";
     } catch (const InputError& e) {
         EXPECT_EQ(e.diagnostics().size(), 2u);
-        EXPECT_STREQ(e.what(),
-                     "a.xml:1: error: Body 'x': first\na.xml:2: error: Body 'y': second");
+        EXPECT_STREQ(e.what(), "a.xml:1: error: Body 'x': first\na.xml:2: error: Body 'y': second");
     }
 }
 
-TEST(Diagnostics, NoErrorsNoThrow) { EXPECT_NO_THROW(Diagnostics().throwIfErrors()); }
+TEST(Diagnostics, NoErrorsNoThrow) {
+    EXPECT_NO_THROW(Diagnostics().throwIfErrors());
+}
 
 TEST(ClosestName, FindsTyposAndRejectsUnrelatedWords) {
     EXPECT_EQ(closestName("Bdy", {"Body", "PinJoint", "Marker"}), "Body");
     EXPECT_EQ(closestName("pinjoint", {"Body", "PinJoint"}), "PinJoint");
-    EXPECT_EQ(closestName("locaton_in_parent", {"location_in_parent", "axis"}), "location_in_parent");
+    EXPECT_EQ(closestName("locaton_in_parent", {"location_in_parent", "axis"}),
+              "location_in_parent");
     EXPECT_EQ(closestName("zebra", {"Body", "PinJoint"}), "");
 }

@@ -1,8 +1,7 @@
-#include "handexo/core/Gravity.h"
-
 #include <gtest/gtest.h>
 
 #include "CoreTestUtil.h"
+#include "handexo/core/Gravity.h"
 #include "handexo/core/SystemBuilder.h"
 
 using namespace handexo;
@@ -11,9 +10,10 @@ namespace {
 // a point mass on a horizontal pin at angle q from the hanging position; returns q''
 double angularAcceleration(const std::string& gravity, double q) {
     const auto r = test::coreRegistry();
-    const std::string xml = test::modelXml(
-        gravity + "<Body name=\"bob\" mass=\"2\" center_of_mass=\"0 -0.5 0\"/>\n"
-                  "<PinJoint name=\"swing\" parent=\"ground\" child=\"bob\" axis=\"0 0 1\"/>");
+    const std::string xml =
+        test::modelXml(gravity +
+                       "<Body name=\"bob\" mass=\"2\" center_of_mass=\"0 -0.5 0\"/>\n"
+                       "<PinJoint name=\"swing\" parent=\"ground\" child=\"bob\" axis=\"0 0 1\"/>");
     Model m(readModelString(xml, r), r);
     SimTK::State s = m.initialState();
     s.updQ()[0] = q;

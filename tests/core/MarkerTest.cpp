@@ -1,9 +1,9 @@
-#include "handexo/core/Marker.h"
-
 #include <gtest/gtest.h>
+
 #include <nlohmann/json.hpp>
 
 #include "CoreTestUtil.h"
+#include "handexo/core/Marker.h"
 #include "handexo/core/SystemBuilder.h"
 
 using namespace handexo;

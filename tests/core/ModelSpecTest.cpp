@@ -1,8 +1,7 @@
-#include "handexo/core/ModelSpec.h"
-
 #include <gtest/gtest.h>
 
 #include "handexo/core/Body.h"
+#include "handexo/core/ModelSpec.h"
 
 using namespace handexo;
 

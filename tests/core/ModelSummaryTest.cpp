@@ -1,9 +1,9 @@
-#include "handexo/core/ModelSummary.h"
-
 #include <gtest/gtest.h>
+
 #include <nlohmann/json.hpp>
 
 #include "CoreTestUtil.h"
+#include "handexo/core/ModelSummary.h"
 
 using namespace handexo;
 

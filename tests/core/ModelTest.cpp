@@ -1,9 +1,8 @@
-#include "handexo/core/Model.h"
-
 #include <gtest/gtest.h>
 
 #include "CoreTestUtil.h"
 #include "handexo/core/Body.h"
+#include "handexo/core/Model.h"
 #include "handexo/core/PinJoint.h"
 #include "handexo/core/SystemBuilder.h"
 
@@ -38,10 +37,10 @@ TEST(Model, EachRunGetsItsOwnState) {
 
 TEST(Model, ReportsBodiesWithoutAJointAndDisconnectedChains) {
     const auto r = test::coreRegistry();
-    const std::string loose = test::modelXml(
-        "<Body name=\"lonely\" mass=\"1\"/>");
-    EXPECT_NE(test::inputErrorOf([&] { Model m(readModelString(loose, r, "m.xml"), r); })
-                  .find("m.xml:2: error: Body 'lonely': no joint names this body as its child"),
+    const std::string loose = test::modelXml("<Body name=\"lonely\" mass=\"1\"/>");
+    EXPECT_NE(test::inputErrorOf([&] {
+                  Model m(readModelString(loose, r, "m.xml"), r);
+              }).find("m.xml:2: error: Body 'lonely': no joint names this body as its child"),
               std::string::npos);
     // a two-body loop that never reaches ground
     const std::string loop = test::modelXml(

@@ -1,8 +1,7 @@
-#include "handexo/core/PinJoint.h"
-
 #include <gtest/gtest.h>
 
 #include "CoreTestUtil.h"
+#include "handexo/core/PinJoint.h"
 #include "handexo/core/SystemBuilder.h"
 
 using namespace handexo;
@@ -10,7 +9,8 @@ using namespace handexo;
 namespace {
 // Rodrigues: v turned by q about unit axis k
 SimTK::Vec3 rotate(const SimTK::Vec3& v, const SimTK::UnitVec3& k, double q) {
-    return v * std::cos(q) + SimTK::cross(k, v) * std::sin(q) + k * SimTK::dot(k, v) * (1 - std::cos(q));
+    return v * std::cos(q) + SimTK::cross(k, v) * std::sin(q) +
+           k * SimTK::dot(k, v) * (1 - std::cos(q));
 }
 }  // namespace
 
@@ -27,7 +27,8 @@ TEST(PinJoint, TurnsTheChildAboutTheGivenAxisThroughTheJointCentre) {
     s.updQ()[0] = q;
     m.system().realize(s, SimTK::Stage::Position);
     const auto& st = m.built().station("p");
-    const SimTK::Vec3 p = m.matter().getMobilizedBody(st.body).findStationLocationInGround(s, st.location);
+    const SimTK::Vec3 p =
+        m.matter().getMobilizedBody(st.body).findStationLocationInGround(s, st.location);
     const SimTK::UnitVec3 k(0.99750615, -0.03949601, 0.05849401);
     // the child point relative to the joint centre, turned about k
     const SimTK::Vec3 expected =
@@ -57,8 +58,9 @@ TEST(PinJoint, RangeAndDefaultAreChecked) {
         "<Body name=\"b\" mass=\"1\"/>\n"
         "<PinJoint name=\"j\" parent=\"ground\" child=\"b\" range_min=\"0\" range_max=\"1\" "
         "default_value=\"2\"/>");
-    EXPECT_NE(test::inputErrorOf([&] { Model m(readModelString(xml, r, "m.xml"), r); })
-                  .find("m.xml:3: error: PinJoint 'j': default_value 2.000000 rad is outside"),
+    EXPECT_NE(test::inputErrorOf([&] {
+                  Model m(readModelString(xml, r, "m.xml"), r);
+              }).find("m.xml:3: error: PinJoint 'j': default_value 2.000000 rad is outside"),
               std::string::npos);
 }
 

@@ -1,10 +1,9 @@
-#include "handexo/core/Registry.h"
-
 #include <gtest/gtest.h>
 
 #include "CoreTestUtil.h"
 #include "handexo/core/Body.h"
 #include "handexo/core/PinJoint.h"
+#include "handexo/core/Registry.h"
 
 using namespace handexo;
 

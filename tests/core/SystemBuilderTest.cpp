@@ -1,8 +1,7 @@
-#include "handexo/core/SystemBuilder.h"
-
 #include <gtest/gtest.h>
 
 #include "CoreTestUtil.h"
+#include "handexo/core/SystemBuilder.h"
 
 using namespace handexo;
 

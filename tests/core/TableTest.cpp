@@ -1,11 +1,10 @@
-#include "handexo/core/Table.h"
+#include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
-#include <gtest/gtest.h>
-
 #include "CoreTestUtil.h"
+#include "handexo/core/Table.h"
 
 using namespace handexo;
 namespace fs = std::filesystem;
@@ -40,7 +39,8 @@ TEST(Table, CsvAndStoHoldTheSameColumns) {
 TEST(Table, StoHeaderFollowsOpenSim) {
     const std::string sto = toSto(sample());
     EXPECT_EQ(sto.rfind("handexo\nversion=1\nnRows=5\nnColumns=3\ninDegrees=no\nendheader\n"
-                        "time\tmcp_flexion\tring_force_z\n", 0),
+                        "time\tmcp_flexion\tring_force_z\n",
+                        0),
               0u)
         << sto;
 }

@@ -1,9 +1,8 @@
-#include "handexo/core/TwoAxisJoint.h"
-
 #include <gtest/gtest.h>
 
 #include "CoreTestUtil.h"
 #include "handexo/core/SystemBuilder.h"
+#include "handexo/core/TwoAxisJoint.h"
 
 using namespace handexo;
 
@@ -35,7 +34,8 @@ TEST(TwoAxisJoint, RejectsParallelAxes) {
         "<Body name=\"b\" mass=\"1\"/>\n"
         "<TwoAxisJoint name=\"j\" parent=\"ground\" child=\"b\" first_axis=\"0 0 1\" "
         "second_axis=\"0 0 -2\"/>");
-    EXPECT_NE(test::inputErrorOf([&] { Model m(readModelString(xml, r, "m.xml"), r); })
-                  .find("m.xml:3: error: TwoAxisJoint 'j': first_axis and second_axis are parallel"),
+    EXPECT_NE(test::inputErrorOf([&] {
+                  Model m(readModelString(xml, r, "m.xml"), r);
+              }).find("m.xml:3: error: TwoAxisJoint 'j': first_axis and second_axis are parallel"),
               std::string::npos);
 }

@@ -1,9 +1,8 @@
-#include "handexo/core/WeldJoint.h"
-
 #include <gtest/gtest.h>
 
 #include "CoreTestUtil.h"
 #include "handexo/core/SystemBuilder.h"
+#include "handexo/core/WeldJoint.h"
 
 using namespace handexo;
 

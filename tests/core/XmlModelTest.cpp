@@ -1,14 +1,13 @@
 // Every class of bad input is reported as FILE:LINE: error: COMPONENT 'NAME': message.
 
-#include "handexo/core/XmlModel.h"
+#include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
-#include <gtest/gtest.h>
-
 #include "CoreTestUtil.h"
 #include "handexo/core/Body.h"
+#include "handexo/core/XmlModel.h"
 
 using namespace handexo;
 namespace fs = std::filesystem;
@@ -20,9 +19,8 @@ const char* kBody = "<Body name=\"b\" mass=\"1\" inertia=\"1 1 1 0 0 0\"/>";
 // reading (and, when it reads, building) the elements; the InputError's text
 std::string errorsOf(const std::string& elements) {
     const auto r = test::coreRegistry();
-    return test::inputErrorOf([&] {
-        Model m(readModelString(test::modelXml(elements), r, "m.xml"), r);
-    });
+    return test::inputErrorOf(
+        [&] { Model m(readModelString(test::modelXml(elements), r, "m.xml"), r); });
 }
 
 fs::path writeFile(const fs::path& path, const std::string& text) {
@@ -94,9 +92,9 @@ TEST(XmlModel, ValuesOutOfBounds) {
 }
 
 TEST(XmlModel, DanglingReference) {
-    EXPECT_EQ(errorsOf(std::string(kBody) +
-                       "\n<PinJoint name=\"j\" parent=\"grund\" child=\"b\"/>"),
-              "m.xml:3: error: PinJoint 'j': parent 'grund' names no Body; did you mean 'ground'?");
+    EXPECT_EQ(
+        errorsOf(std::string(kBody) + "\n<PinJoint name=\"j\" parent=\"grund\" child=\"b\"/>"),
+        "m.xml:3: error: PinJoint 'j': parent 'grund' names no Body; did you mean 'ground'?");
 }
 
 TEST(XmlModel, DuplicateNames) {
@@ -140,9 +138,8 @@ TEST(XmlModel, IncludeCycleAndMissingInclude) {
     writeFile(dir / "b.xml", test::modelXml("\n<include file=\"a.xml\"/>"));
     const auto r = test::coreRegistry();
     EXPECT_EQ(test::inputErrorOf([&] { readModelFile(dir / "a.xml", r); }),
-              (dir / "b.xml").string() +
-                  ":3: error: include: include cycle: '" + (dir / "a.xml").string() +
-                  "' is already being read");
+              (dir / "b.xml").string() + ":3: error: include: include cycle: '" +
+                  (dir / "a.xml").string() + "' is already being read");
     writeFile(dir / "c.xml", test::modelXml("<include file=\"missing.xml\"/>"));
     EXPECT_EQ(test::inputErrorOf([&] { readModelFile(dir / "c.xml", r); }),
               (dir / "c.xml").string() + ":2: error: cannot open included file '" +
@@ -154,8 +151,7 @@ TEST(XmlModel, IncludeCycleAndMissingInclude) {
 
 TEST(XmlModel, WrittenFilesReadBackAndWriteAtomically) {
     const auto r = test::coreRegistry();
-    const ModelSpec spec =
-        readModelFile(std::string(HANDEXO_MODELS_DIR) + "/pendulum.xml", r);
+    const ModelSpec spec = readModelFile(std::string(HANDEXO_MODELS_DIR) + "/pendulum.xml", r);
     const fs::path out = fs::temp_directory_path() / "handexo_written_pendulum.xml";
     writeModelFile(spec, r, out);
     const ModelSpec back = readModelFile(out, r);

@@ -1,12 +1,11 @@
 // Round trip of every registered device type: spec -> XML -> spec gives the same spec.
 
-#include "handexo/devices/DeviceTypes.h"
+#include <gtest/gtest.h>
 
 #include <set>
 
-#include <gtest/gtest.h>
-
 #include "DeviceTestUtil.h"
+#include "handexo/devices/DeviceTypes.h"
 
 using namespace handexo;
 

@@ -1,11 +1,11 @@
-#include "handexo/devices/GearTrain.h"
-
 #include <gtest/gtest.h>
+
 #include <nlohmann/json.hpp>
 
 #include "DeviceTestUtil.h"
 #include "handexo/core/ModelSummary.h"
 #include "handexo/core/SystemBuilder.h"
+#include "handexo/devices/GearTrain.h"
 
 using namespace handexo;
 
@@ -49,7 +49,8 @@ TEST(GearTrain, CouplingHoldsExactlyOverAForwardSimulation) {
     EXPECT_LT(maxError, 1e-9);
     EXPECT_GT(maxAngle, 0.1) << "the gears should have turned";
     // no dissipation: the coupled train conserves energy
-    EXPECT_NEAR(m.system().calcEnergy(integrator.getState()), energy0, 1e-8 * std::abs(energy0) + 1e-12);
+    EXPECT_NEAR(m.system().calcEnergy(integrator.getState()), energy0,
+                1e-8 * std::abs(energy0) + 1e-12);
 }
 
 TEST(GearTrain, ReportsUnknownCoordinatesAtTheMeshLine) {

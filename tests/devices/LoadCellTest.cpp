@@ -1,10 +1,9 @@
-#include "handexo/devices/LoadCell.h"
-
 #include <gtest/gtest.h>
 
 #include "DeviceTestUtil.h"
 #include "handexo/core/StateVariables.h"
 #include "handexo/core/SystemBuilder.h"
+#include "handexo/devices/LoadCell.h"
 
 using namespace handexo;
 
@@ -47,8 +46,10 @@ TEST(LoadCell, ReadsTheRingForceInItsOwnFrame) {
 TEST(LoadCell, NoiseIsRepeatableZeroMeanWithTheGivenSpread) {
     const auto r = test::deviceRegistry();
     auto cellWith = [&](int seed) {
-        return sensorModel("<LoadCell name=\"cell\" bushing=\"bushing\" noise=\"0.01 0.02 0.05\" "
-                           "seed=\"" + std::to_string(seed) + "\"/>");
+        return sensorModel(
+            "<LoadCell name=\"cell\" bushing=\"bushing\" noise=\"0.01 0.02 0.05\" "
+            "seed=\"" +
+            std::to_string(seed) + "\"/>");
     };
     Model a(readModelString(cellWith(3), r), r), b(readModelString(cellWith(3), r), r),
         c(readModelString(cellWith(4), r), r);
@@ -76,11 +77,13 @@ TEST(LoadCell, NoiseIsRepeatableZeroMeanWithTheGivenSpread) {
 
 TEST(LoadCell, MustNameARingBushing) {
     const auto r = test::deviceRegistry();
-    EXPECT_NE(test::inputErrorOf([&] {
-                  Model m(readModelString(sensorModel("<LoadCell name=\"cell\" bushing=\"mcp\"/>"),
-                                          r, "s.xml"),
-                          r);
-              }).find("s.xml:7: error: LoadCell 'cell': bushing 'mcp' names no RingBushing ('mcp' "
-                      "is a PinJoint)"),
-              std::string::npos);
+    EXPECT_NE(
+        test::inputErrorOf([&] {
+            Model m(readModelString(sensorModel("<LoadCell name=\"cell\" bushing=\"mcp\"/>"), r,
+                                    "s.xml"),
+                    r);
+        })
+            .find("s.xml:7: error: LoadCell 'cell': bushing 'mcp' names no RingBushing ('mcp' "
+                  "is a PinJoint)"),
+        std::string::npos);
 }

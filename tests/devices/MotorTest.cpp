@@ -1,9 +1,8 @@
-#include "handexo/devices/Motor.h"
-
 #include <gtest/gtest.h>
 
 #include "DeviceTestUtil.h"
 #include "handexo/core/SystemBuilder.h"
+#include "handexo/devices/Motor.h"
 #include "handexo/devices/MotorCommand.h"
 
 using namespace handexo;

@@ -1,10 +1,9 @@
-#include "handexo/devices/RingBushing.h"
-
 #include <gtest/gtest.h>
 
 #include "DeviceTestUtil.h"
 #include "handexo/core/StateVariables.h"
 #include "handexo/core/SystemBuilder.h"
+#include "handexo/devices/RingBushing.h"
 
 using namespace handexo;
 
@@ -24,7 +23,8 @@ const char* kRingOnPin =
 TEST(RingBushing, StartsUndeflectedAtTheAssembly) {
     const auto r = test::deviceRegistry();
     Model m(readModelString(test::modelXml(kRingOnPin), r), r);
-    const auto out = m.findComponentAs<RingBushing>("bushing")->bind(m).calcOutputs(m.initialState());
+    const auto out =
+        m.findComponentAs<RingBushing>("bushing")->bind(m).calcOutputs(m.initialState());
     for (int i = 0; i < 3; ++i) {
         EXPECT_NEAR(out.deflection[i], 0, 1e-16);
         EXPECT_NEAR(out.forceInRing[i], 0, 1e-12);
@@ -53,7 +53,8 @@ TEST(RingBushing, ForceIsTheClosedFormOfEquationTwo) {
         EXPECT_NEAR(out.forceInRing[i], K[i] * d[i] + C[i] * dDot[i], 1e-10);
     }
     // ground components are the ring-frame force turned back
-    const SimTK::Vec3 fG = R_GF * SimTK::Vec3(out.forceInRing[0], out.forceInRing[1], out.forceInRing[2]);
+    const SimTK::Vec3 fG =
+        R_GF * SimTK::Vec3(out.forceInRing[0], out.forceInRing[1], out.forceInRing[2]);
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(out.forceInGround[i], fG[i], 1e-12);
     EXPECT_NEAR(out.potentialEnergy, 0.5 * (K[0] * d[0] * d[0] + K[1] * d[1] * d[1]), 1e-15);
     EXPECT_NEAR(out.power, C[0] * dDot[0] * dDot[0] + C[1] * dDot[1] * dDot[1], 1e-12);
@@ -73,7 +74,8 @@ TEST(RingBushing, EnergyIsConservedWithTheDissipationCounted) {
         "<Gravity name=\"g\" acceleration=\"0 -9.81 0\"/>\n"
         "<Body name=\"ring\" mass=\"0.03\" center_of_mass=\"0.02 0 0\" "
         "inertia=\"6e-6 5.6e-5 5.6e-5 0 0 0\"/>\n"
-        "<PinJoint name=\"gear\" parent=\"ground\" child=\"ring\" location_in_parent=\"-0.01 0.02 0\" "
+        "<PinJoint name=\"gear\" parent=\"ground\" child=\"ring\" location_in_parent=\"-0.01 0.02 "
+        "0\" "
         "axis=\"0 0 1\"/>\n"
         "<Body name=\"finger\" mass=\"0.0155\" center_of_mass=\"0.02 0 0\" "
         "inertia=\"6.5e-7 2.9e-6 2.8e-6 0 0 0\"/>\n"
@@ -124,7 +126,8 @@ TEST(RingBushing, RejectsNegativeConstants) {
     const auto r = test::deviceRegistry();
     std::string xml = kRingOnPin;
     xml.replace(xml.find("ring_orientation_deg"), 0, "stiffness=\"-1 0 0\" ");
-    EXPECT_NE(test::inputErrorOf([&] { Model m(readModelString(test::modelXml(xml), r, "b.xml"), r); })
-                  .find("b.xml:6: error: RingBushing 'bushing': stiffness and damping must be >= 0"),
+    EXPECT_NE(test::inputErrorOf([&] {
+                  Model m(readModelString(test::modelXml(xml), r, "b.xml"), r);
+              }).find("b.xml:6: error: RingBushing 'bushing': stiffness and damping must be >= 0"),
               std::string::npos);
 }

@@ -1,13 +1,12 @@
 // The paper's study end to end, shortened: the table's columns, the prescribed motion, the load
 // sharing balance and the summary.
 
-#include "handexo/studies/HybridStudy.h"
+#include <gtest/gtest.h>
 
 #include <cmath>
 
-#include <gtest/gtest.h>
-
 #include "StudyTestUtil.h"
+#include "handexo/studies/HybridStudy.h"
 #include "handexo/studies/StudySettings.h"
 
 using namespace handexo;

@@ -1,14 +1,13 @@
 // The ID half of the hybrid study: a prescribed pendulum's motion forces against closed forms,
 // and a forward run driven by those forces recovering the prescribed motion.
 
-#include "handexo/studies/PrescribedCoordinate.h"
+#include <gtest/gtest.h>
 
 #include <fstream>
 
-#include <gtest/gtest.h>
-
 #include "StudyTestUtil.h"
 #include "handexo/core/SystemBuilder.h"
+#include "handexo/studies/PrescribedCoordinate.h"
 
 using namespace handexo;
 
@@ -16,7 +15,8 @@ namespace {
 // a uniform-ish pendulum: mass 0.5 kg at 0.3 m below the pin, Izz about the COM 2e-3 kg m^2
 const char* kPendulum =
     "<Gravity name=\"g\" acceleration=\"0 -9.81 0\"/>\n"
-    "<Body name=\"bob\" mass=\"0.5\" center_of_mass=\"0 -0.3 0\" inertia=\"1e-3 1e-3 2e-3 0 0 0\"/>\n"
+    "<Body name=\"bob\" mass=\"0.5\" center_of_mass=\"0 -0.3 0\" inertia=\"1e-3 1e-3 2e-3 0 0 "
+    "0\"/>\n"
     "<PinJoint name=\"swing\" parent=\"ground\" child=\"bob\" axis=\"0 0 1\"/>\n";
 const double m = 0.5, L = 0.3, Ic = 2e-3, g = 9.81;
 }  // namespace
@@ -64,7 +64,8 @@ TEST(PrescribedCoordinate, ForwardRunDrivenByTheIdTorquesRecoversTheMotion) {
         sfd.updU() = sid.getU();
         fd.system().realize(sfd, SimTK::Stage::Dynamics);
         SimTK::Vector udot;
-        SimTK::Vector_<SimTK::SpatialVec> bodyForces = fd.system().getRigidBodyForces(sfd, SimTK::Stage::Dynamics);
+        SimTK::Vector_<SimTK::SpatialVec> bodyForces =
+            fd.system().getRigidBodyForces(sfd, SimTK::Stage::Dynamics);
         SimTK::Vector mobility = fd.system().getMobilityForces(sfd, SimTK::Stage::Dynamics) - tau;
         SimTK::Vector_<SimTK::SpatialVec> A_GB;
         fd.matter().calcAccelerationIgnoringConstraints(sfd, mobility, bodyForces, udot, A_GB);
@@ -78,12 +79,13 @@ TEST(PrescribedCoordinate, FollowsATableThroughASpline) {
     {
         std::ofstream out(dir + "/mcp.csv");
         out << "time,swing\n";
-        for (int i = 0; i <= 20; ++i) out << i * 0.05 << ',' << 0.5 * std::sin(2.0 * i * 0.05) << '\n';
+        for (int i = 0; i <= 20; ++i)
+            out << i * 0.05 << ',' << 0.5 * std::sin(2.0 * i * 0.05) << '\n';
     }
-    std::ofstream(dir + "/study.xml")
-        << test::modelXml(std::string(kPendulum) +
-                          "<PrescribedCoordinate name=\"drive\" coordinate=\"swing\" shape=\"file\" "
-                          "file=\"mcp.csv\"/>");
+    std::ofstream(dir + "/study.xml") << test::modelXml(
+        std::string(kPendulum) +
+        "<PrescribedCoordinate name=\"drive\" coordinate=\"swing\" shape=\"file\" "
+        "file=\"mcp.csv\"/>");
     Model model(readModelFile(dir + "/study.xml", r), r);
     const auto& traj = model.findComponentAs<PrescribedCoordinate>("drive")->trajectory();
     EXPECT_NEAR(traj.value(0.5), 0.5 * std::sin(1.0), 1e-4);
@@ -93,13 +95,13 @@ TEST(PrescribedCoordinate, FollowsATableThroughASpline) {
 TEST(PrescribedCoordinate, ReportsUnknownCoordinatesAndMissingColumns) {
     const auto r = test::allTypes();
     const std::string xml = test::modelXml(
-        std::string(kPendulum) +
-        "<PrescribedCoordinate name=\"drive\" coordinate=\"swnig\"/>");
+        std::string(kPendulum) + "<PrescribedCoordinate name=\"drive\" coordinate=\"swnig\"/>");
     try {
         Model model(readModelString(xml, r, "s.xml"), r);
         FAIL();
     } catch (const InputError& e) {
-        EXPECT_STREQ(e.what(), "s.xml:5: error: PrescribedCoordinate 'drive': coordinate 'swnig' "
-                               "belongs to no joint");
+        EXPECT_STREQ(e.what(),
+                     "s.xml:5: error: PrescribedCoordinate 'drive': coordinate 'swnig' "
+                     "belongs to no joint");
     }
 }

@@ -1,8 +1,8 @@
-#include "StudySummary.h"
+#include <gtest/gtest.h>
 
 #include <cmath>
 
-#include <gtest/gtest.h>
+#include "StudySummary.h"
 
 using namespace handexo;
 
@@ -30,8 +30,8 @@ TEST(OscillationIndex, SmallForTheMotionLargeForAnOscillation) {
 }
 
 TEST(SummarizeRun, PeaksMeansAndGroups) {
-    Table table({"time", "ring_force_z", "motor_angle", "motor_torque", "activation_F",
-                 "activation_E"});
+    Table table(
+        {"time", "ring_force_z", "motor_angle", "motor_torque", "activation_F", "activation_E"});
     for (int i = 0; i <= 100; ++i) {
         const double t = i * 0.01;
         table.appendRow({t, -2 * std::sin(M_PI * t), 0.2 * std::sin(M_PI * t), 0.05, 0.4, 0.1});
@@ -41,7 +41,7 @@ TEST(SummarizeRun, PeaksMeansAndGroups) {
     in.flexor = {true, false};
     in.failures = 2;
     const auto s = summarizeRun(table, in);
-    EXPECT_NEAR(s["peak_ring_force_z"].get<double>(), 2.0, 1e-12);  // max |f|
+    EXPECT_NEAR(s["peak_ring_force_z"].get<double>(), 2.0, 1e-12);            // max |f|
     EXPECT_NEAR(s["peak_ring_force_z_extension"].get<double>(), 2.0, 1e-12);  // f = -2 sin
     EXPECT_NEAR(s["peak_ring_force_z_flexion"].get<double>(), 0.0, 1e-12);
     EXPECT_NEAR(s["peak_motor_angle_deg"].get<double>(), 0.2 * 180 / M_PI, 1e-9);

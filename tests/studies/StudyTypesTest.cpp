@@ -1,13 +1,13 @@
 // Every type of every library registered together, and the shipped models built with them.
 
-#include "handexo/studies/StudyTypes.h"
-
 #include <gtest/gtest.h>
+
 #include <nlohmann/json.hpp>
 
 #include "StudyTestUtil.h"
 #include "handexo/core/ModelSummary.h"
 #include "handexo/devices/RingBushing.h"
+#include "handexo/studies/StudyTypes.h"
 
 using namespace handexo;
 
@@ -34,9 +34,9 @@ TEST(StudyTypes, TheAssemblyStartsAssembledWithOneExoskeletonDegreeOfFreedom) {
     }
     // the muscle keys `handexo validate --json` promises
     for (const auto& m : s["muscles"])
-        for (const char* key : {"max_isometric_force", "optimal_fiber_length", "tendon_slack_length",
-                                "pennation_angle", "path_length", "moment_arms",
-                                "max_force_current_state"})
+        for (const char* key :
+             {"max_isometric_force", "optimal_fiber_length", "tendon_slack_length",
+              "pennation_angle", "path_length", "moment_arms", "max_force_current_state"})
             EXPECT_TRUE(m.contains(key)) << m["name"] << " " << key;
 }
 

@@ -1,8 +1,8 @@
-#include "handexo/studies/Trajectory.h"
+#include <gtest/gtest.h>
 
 #include <cmath>
 
-#include <gtest/gtest.h>
+#include "handexo/studies/Trajectory.h"
 
 using namespace handexo;
 

@@ -16,7 +16,7 @@ struct RingKinematics {
     std::array<double, 3> axis{0, 0, 1};    ///< unit axis of the ring gear, positive sense
     std::array<double, 3> centre{0, 0, 0};  ///< a point on that axis, m
     std::array<double, 3> ring{0, 0, 0};    ///< ring centre at zero motor angle, m
-    double ratio = -1;                       ///< ring gear angle / motor angle
+    double ratio = -1;                      ///< ring gear angle / motor angle
 
     /// Ring centre at motor angle theta, m.
     std::array<double, 3> ringAt(double theta) const;
@@ -56,8 +56,8 @@ public:
     /// Sampled mode: advances the internal states over one sample period dt (s).
     virtual void step(const ControlInputs&, const double* p, double dt, double* x) const {}
     /// The command at the inputs and internal states.
-    virtual ControlOutputs calcOutputs(const ControlInputs&, const RingKinematics&,
-                                       const double* p, const double* x) const = 0;
+    virtual ControlOutputs calcOutputs(const ControlInputs&, const RingKinematics&, const double* p,
+                                       const double* x) const = 0;
 };
 
 /// Zero torque: the exoskeleton only feels the motor's own damping and friction.

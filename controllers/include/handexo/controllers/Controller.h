@@ -30,18 +30,18 @@ class Motor;
 
 /// Fields every controller spec has.
 struct ControllerFields {
-    std::string motor = "motor";                ///< the Motor it drives
-    std::string load_cell = "load_cell";        ///< the LoadCell it reads
-    std::string ring_gear = "index_gear_angle"; ///< coordinate of the ring part's gear
-    double gear_ratio = -1;                     ///< ring gear angle / motor angle
-    double sample_rate = 0;                     ///< Hz; 0 = continuous
-    double delay = 0;                           ///< s, sensor delay (sampled mode only)
+    std::string motor = "motor";                 ///< the Motor it drives
+    std::string load_cell = "load_cell";         ///< the LoadCell it reads
+    std::string ring_gear = "index_gear_angle";  ///< coordinate of the ring part's gear
+    double gear_ratio = -1;                      ///< ring gear angle / motor angle
+    double sample_rate = 0;                      ///< Hz; 0 = continuous
+    double delay = 0;                            ///< s, sensor delay (sampled mode only)
 };
 
 /// What a controller reports at a State.
 struct ControllerReport {
-    double torque = 0;        ///< commanded torque, N*m (before the motor's limit)
-    double desiredAngle = 0;  ///< theta_d, rad
+    double torque = 0;           ///< commanded torque, N*m (before the motor's limit)
+    double desiredAngle = 0;     ///< theta_d, rad
     std::vector<double> states;  ///< the law's internal states (admittance: x, x')
 };
 
@@ -107,9 +107,13 @@ void addControllerAttributes(AttributeTable& t) {
     t.reference<S>("load_cell", &S::load_cell).refersTo("LoadCell").doc("the load cell it reads");
     t.text<S>("ring_gear", &S::ring_gear).doc("coordinate of the ring part's gear (for IK)");
     t.real<S>("gear_ratio", &S::gear_ratio).doc("ring gear angle / motor angle");
-    t.real<S>("sample_rate", &S::sample_rate).unit("Hz").bounds(Bounds::nonNegative())
+    t.real<S>("sample_rate", &S::sample_rate)
+        .unit("Hz")
+        .bounds(Bounds::nonNegative())
         .doc("control loop rate; 0 runs it continuously");
-    t.real<S>("delay", &S::delay).unit("s").bounds(Bounds::nonNegative())
+    t.real<S>("delay", &S::delay)
+        .unit("s")
+        .bounds(Bounds::nonNegative())
         .doc("age of the sensor readings the loop uses (sampled mode)");
 }
 }  // namespace detail

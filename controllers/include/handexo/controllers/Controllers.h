@@ -28,10 +28,10 @@ using PDController = ControllerOf<PDControllerSpec, PDLaw>;
 /// Virtual end-effector mass driven by the ring force, inverse kinematics, eq. 1.
 struct AdmittanceControllerSpec : SpecOf<AdmittanceControllerSpec>, ControllerFields {
     static constexpr const char* kTypeName = "AdmittanceController";
-    double m = 0.01;   ///< virtual mass, kg
-    double c = 0.01;   ///< virtual damping, N*s/m
-    double kp = 1;     ///< N*m/rad
-    double kd = 0;     ///< N*m*s/rad
+    double m = 0.01;  ///< virtual mass, kg
+    double c = 0.01;  ///< virtual damping, N*s/m
+    double kp = 1;    ///< N*m/rad
+    double kd = 0;    ///< N*m*s/rad
     std::vector<double> parameters() const { return {m, c, kp, kd}; }
 };
 using AdmittanceController = ControllerOf<AdmittanceControllerSpec, AdmittanceLaw>;

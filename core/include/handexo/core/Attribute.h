@@ -45,7 +45,9 @@ struct Bounds {
 
     static Bounds any() { return {}; }
     static Bounds positive() { return {0.0, std::numeric_limits<double>::infinity(), false, true}; }
-    static Bounds nonNegative() { return {0.0, std::numeric_limits<double>::infinity(), true, true}; }
+    static Bounds nonNegative() {
+        return {0.0, std::numeric_limits<double>::infinity(), true, true};
+    }
     static Bounds closed(double lo, double hi) { return {lo, hi, true, true}; }
 
     bool contains(double x) const;
@@ -65,19 +67,39 @@ class AttributeTable;
 /// One attribute, bound to a member of a record type. Built through AttributeTable's typed adders.
 class Attribute {
 public:
-    Attribute& unit(std::string u) { m_unit = std::move(u); return *this; }
-    Attribute& bounds(Bounds b) { m_bounds = b; return *this; }
-    Attribute& required() { m_required = true; return *this; }
-    Attribute& doc(std::string d) { m_doc = std::move(d); return *this; }
+    Attribute& unit(std::string u) {
+        m_unit = std::move(u);
+        return *this;
+    }
+    Attribute& bounds(Bounds b) {
+        m_bounds = b;
+        return *this;
+    }
+    Attribute& required() {
+        m_required = true;
+        return *this;
+    }
+    Attribute& doc(std::string d) {
+        m_doc = std::move(d);
+        return *this;
+    }
     /// For references: the kind of component named (shown in the schema).
-    Attribute& refersTo(std::string kind) { m_refersTo = std::move(kind); return *this; }
+    Attribute& refersTo(std::string kind) {
+        m_refersTo = std::move(kind);
+        return *this;
+    }
     /// For text: the accepted values (empty = any).
-    Attribute& choices(std::vector<std::string> c) { m_choices = std::move(c); return *this; }
+    Attribute& choices(std::vector<std::string> c) {
+        m_choices = std::move(c);
+        return *this;
+    }
 
     const std::string& name() const { return m_name; }
     ValueType type() const { return m_type; }
     /// Angles may be given in degrees as `NAME_deg`.
-    bool acceptsDegrees() const { return m_type == ValueType::Angle || m_type == ValueType::Angles3; }
+    bool acceptsDegrees() const {
+        return m_type == ValueType::Angle || m_type == ValueType::Angles3;
+    }
     const std::string& unitName() const { return m_unit; }
     const Bounds& valueBounds() const { return m_bounds; }
     bool isRequired() const { return m_required; }
@@ -95,8 +117,8 @@ public:
 
 private:
     friend class AttributeTable;
-    using Reader = std::function<bool(Record&, const std::vector<double>&, const std::string&,
-                                      std::string&)>;
+    using Reader =
+        std::function<bool(Record&, const std::vector<double>&, const std::string&, std::string&)>;
     using Writer = std::function<std::string(const Record&)>;
     using Numbers = std::function<std::vector<double>(const Record&)>;
 
@@ -168,7 +190,8 @@ public:
     }
     template <class R>
     Attribute& inertia(std::string name, Inertia6 R::*member) {
-        return addNumeric<R, Inertia6, 6>(std::move(name), ValueType::Inertia, member).unit("kg*m^2");
+        return addNumeric<R, Inertia6, 6>(std::move(name), ValueType::Inertia, member)
+            .unit("kg*m^2");
     }
     /// A repeated child element `<tag .../>` read into `std::vector<C> R::*member`.
     template <class R, class C>
@@ -269,7 +292,9 @@ Attribute& AttributeTable::integer(std::string name, int R::*member) {
     a.m_numbers = [member](const Record& r) {
         return std::vector<double>{double(static_cast<const R&>(r).*member)};
     };
-    a.m_write = [member](const Record& r) { return std::to_string(static_cast<const R&>(r).*member); };
+    a.m_write = [member](const Record& r) {
+        return std::to_string(static_cast<const R&>(r).*member);
+    };
     m_attributes.push_back(std::move(a));
     return m_attributes.back();
 }

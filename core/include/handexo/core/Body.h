@@ -17,9 +17,10 @@ namespace handexo {
 
 struct BodySpec : SpecOf<BodySpec> {
     static constexpr const char* kTypeName = "Body";
-    double mass = 0;                    ///< kg, >= 0 (0 only for massless intermediate frames)
-    Vec3 center_of_mass{0, 0, 0};       ///< p_Bo_Bcm, m, in B
-    Inertia6 inertia{0, 0, 0, 0, 0, 0}; ///< about the centre of mass, in B: Ixx Iyy Izz Ixy Ixz Iyz
+    double mass = 0;               ///< kg, >= 0 (0 only for massless intermediate frames)
+    Vec3 center_of_mass{0, 0, 0};  ///< p_Bo_Bcm, m, in B
+    Inertia6 inertia{0, 0, 0,
+                     0, 0, 0};  ///< about the centre of mass, in B: Ixx Iyy Izz Ixy Ixz Iyz
 };
 
 class Body : public ComponentOf<BodySpec> {

@@ -8,10 +8,9 @@
 /// Simbody elements to the system once) -> initState (sets what it owns in a fresh State).
 /// Everything that changes during a run lives in the SimTK::State, never in the component.
 
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json_fwd.hpp>
 
 #include "handexo/core/ComponentSpec.h"
 #include "handexo/core/Diagnostics.h"

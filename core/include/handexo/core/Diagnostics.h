@@ -49,7 +49,8 @@ private:
     std::vector<Diagnostic> m_errors;
 };
 
-/// Thrown for input a user can fix (bad file, bad value). what() holds every diagnostic, one a line.
+/// Thrown for input a user can fix (bad file, bad value). what() holds every diagnostic, one a
+/// line.
 class InputError : public std::runtime_error {
 public:
     explicit InputError(std::vector<Diagnostic> diagnostics);

@@ -14,16 +14,16 @@ namespace handexo {
 
 /// The fields every joint spec has (mixed into each joint's spec).
 struct JointFrames {
-    std::string parent;                     ///< parent body name, or "ground"
-    std::string child;                      ///< child body name
-    Vec3 location_in_parent{0, 0, 0};       ///< p_Po_Fo, m, in P
-    Vec3 orientation_in_parent{0, 0, 0};    ///< R_PF as body-fixed x-y-z angles, rad
-    Vec3 location_in_child{0, 0, 0};        ///< p_Bo_Fo at zero coordinates, m, in B
+    std::string parent;                   ///< parent body name, or "ground"
+    std::string child;                    ///< child body name
+    Vec3 location_in_parent{0, 0, 0};     ///< p_Po_Fo, m, in P
+    Vec3 orientation_in_parent{0, 0, 0};  ///< R_PF as body-fixed x-y-z angles, rad
+    Vec3 location_in_child{0, 0, 0};      ///< p_Bo_Fo at zero coordinates, m, in B
 };
 
 /// A coordinate a joint creates: its name, range and default.
 struct CoordinateFields {
-    std::string coordinate;  ///< coordinate name ("" = the joint's name)
+    std::string coordinate;    ///< coordinate name ("" = the joint's name)
     double range_min = -M_PI;  ///< rad; documented, not enforced by a force
     double range_max = M_PI;   ///< rad
     double default_value = 0;  ///< rad, initial value
@@ -32,14 +32,15 @@ struct CoordinateFields {
 namespace detail {
 template <class S>
 void addJointFrameAttributes(AttributeTable& t) {
-    t.reference<S>("parent", &S::parent).required().refersTo("Body")
-        .doc("parent body (or ground)");
+    t.reference<S>("parent", &S::parent).required().refersTo("Body").doc("parent body (or ground)");
     t.reference<S>("child", &S::child).required().refersTo("Body").doc("child body");
-    t.vec3<S>("location_in_parent", &S::location_in_parent).unit("m")
+    t.vec3<S>("location_in_parent", &S::location_in_parent)
+        .unit("m")
         .doc("joint centre in the parent frame");
     t.angles3<S>("orientation_in_parent", &S::orientation_in_parent)
         .doc("joint frame orientation in the parent (body-fixed x-y-z)");
-    t.vec3<S>("location_in_child", &S::location_in_child).unit("m")
+    t.vec3<S>("location_in_child", &S::location_in_child)
+        .unit("m")
         .doc("joint centre in the child frame");
 }
 }  // namespace detail

@@ -8,8 +8,8 @@ namespace handexo {
 
 struct MarkerSpec : SpecOf<MarkerSpec> {
     static constexpr const char* kTypeName = "Marker";
-    std::string body;          ///< body the point is fixed on, or "ground"
-    Vec3 location{0, 0, 0};    ///< p_Bo_S, m, in the body frame
+    std::string body;        ///< body the point is fixed on, or "ground"
+    Vec3 location{0, 0, 0};  ///< p_Bo_S, m, in the body frame
 };
 
 class Marker : public ComponentOf<MarkerSpec> {

@@ -34,8 +34,8 @@ void addCoordinateAttributes(AttributeTable& t, const std::string& prefix,
     t.angle<S>(prefix + "default_value", defaultValue).doc("initial value");
 }
 /// Reports a range that is empty or a default outside it.
-void checkRange(const Component& c, Diagnostics& d, const std::string& prefix, double lo,
-                double hi, double value);
+void checkRange(const Component& c, Diagnostics& d, const std::string& prefix, double lo, double hi,
+                double value);
 }  // namespace detail
 
 }  // namespace handexo

@@ -25,7 +25,11 @@ SimTK::DiscreteVariableIndex allocateDiscrete(const SimTK::Subsystem& owner, Sim
     return owner.allocateDiscreteVariable(state, invalidates, new SimTK::Value<T>(initial));
 }
 
-inline SimTK::Vec3 toSimTK(const std::array<double, 3>& v) { return {v[0], v[1], v[2]}; }
-inline std::array<double, 3> fromSimTK(const SimTK::Vec3& v) { return {v[0], v[1], v[2]}; }
+inline SimTK::Vec3 toSimTK(const std::array<double, 3>& v) {
+    return {v[0], v[1], v[2]};
+}
+inline std::array<double, 3> fromSimTK(const SimTK::Vec3& v) {
+    return {v[0], v[1], v[2]};
+}
 
 }  // namespace handexo

@@ -4,20 +4,20 @@
 /// the name -> Simbody index maps they leave behind for studies. This header includes Simbody;
 /// include it from .cpp files only.
 
+#include <Simbody.h>
+
 #include <map>
 #include <string>
 #include <vector>
-
-#include <Simbody.h>
 
 namespace handexo {
 
 /// A generalized coordinate created by a joint.
 struct CoordinateInfo {
     std::string name;
-    std::string joint;                ///< the joint component that owns it
-    SimTK::MobilizedBodyIndex body;   ///< the mobilized body whose mobilizer carries it
-    int qInMobilizer = 0;             ///< which q of that mobilizer (0 for a pin)
+    std::string joint;                   ///< the joint component that owns it
+    SimTK::MobilizedBodyIndex body;      ///< the mobilized body whose mobilizer carries it
+    int qInMobilizer = 0;                ///< which q of that mobilizer (0 for a pin)
     double rangeMin = -SimTK::Infinity;  ///< rad
     double rangeMax = SimTK::Infinity;   ///< rad
     double defaultValue = 0;             ///< rad
@@ -90,6 +90,8 @@ private:
 
 /// Simbody rotation from body-fixed x-y-z angles (rad).
 SimTK::Rotation bodyFixedXYZ(const std::array<double, 3>& angles);
-inline SimTK::Vec3 toVec3(const std::array<double, 3>& v) { return {v[0], v[1], v[2]}; }
+inline SimTK::Vec3 toVec3(const std::array<double, 3>& v) {
+    return {v[0], v[1], v[2]};
+}
 
 }  // namespace handexo

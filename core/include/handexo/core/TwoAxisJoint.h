@@ -13,8 +13,8 @@ namespace handexo {
 
 struct TwoAxisJointSpec : SpecOf<TwoAxisJointSpec>, JointFrames {
     static constexpr const char* kTypeName = "TwoAxisJoint";
-    Vec3 first_axis{0, 0, 1};   ///< direction in F
-    Vec3 second_axis{1, 0, 0};  ///< direction in F at zero coordinates
+    Vec3 first_axis{0, 0, 1};                         ///< direction in F
+    Vec3 second_axis{1, 0, 0};                        ///< direction in F at zero coordinates
     std::string first_coordinate, second_coordinate;  ///< default: NAME_1, NAME_2
     double first_range_min = -M_PI, first_range_max = M_PI, first_default_value = 0;     ///< rad
     double second_range_min = -M_PI, second_range_max = M_PI, second_default_value = 0;  ///< rad

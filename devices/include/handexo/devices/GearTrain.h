@@ -11,9 +11,9 @@ namespace handexo {
 
 /// One pair of meshing gears.
 struct GearMesh : Record {
-    std::string driver;   ///< coordinate of the driving gear (rad)
-    std::string driven;   ///< coordinate of the driven gear (rad)
-    double ratio = -1;    ///< q_driven / q_driver, dimensionless (-1: equal meshing gears)
+    std::string driver;  ///< coordinate of the driving gear (rad)
+    std::string driven;  ///< coordinate of the driven gear (rad)
+    double ratio = -1;   ///< q_driven / q_driver, dimensionless (-1: equal meshing gears)
 };
 
 struct GearTrainSpec : SpecOf<GearTrainSpec> {

@@ -17,12 +17,12 @@ namespace handexo {
 
 struct LoadCellSpec : SpecOf<LoadCellSpec> {
     static constexpr const char* kTypeName = "LoadCell";
-    std::string bushing;                 ///< the RingBushing whose ring carries the sensor
-    Vec3 orientation{0, 0, 0};           ///< R_FC, body-fixed x-y-z angles, rad
-    Vec3 bias{0, 0, 0};                  ///< N, added to every reading, in C
-    Vec3 noise{0, 0, 0};                 ///< standard deviation per axis, N, in C
-    int seed = 1;                        ///< noise seed
-    double sample_rate = 155;            ///< Hz, the hardware loop's rate
+    std::string bushing;        ///< the RingBushing whose ring carries the sensor
+    Vec3 orientation{0, 0, 0};  ///< R_FC, body-fixed x-y-z angles, rad
+    Vec3 bias{0, 0, 0};         ///< N, added to every reading, in C
+    Vec3 noise{0, 0, 0};        ///< standard deviation per axis, N, in C
+    int seed = 1;               ///< noise seed
+    double sample_rate = 155;   ///< Hz, the hardware loop's rate
 };
 
 class LoadCell : public ComponentOf<LoadCellSpec> {

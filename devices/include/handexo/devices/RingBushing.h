@@ -11,8 +11,9 @@
 ///
 /// \par Theory
 /// Deflection d = R_GF^T (p_S - p_Fo), expressed in F, and its rate ddot taken in F. The force of
-/// the finger on the ring, in F, is f = K d + C ddot with K = diag(kx, ky, kz), C = diag(cx, cy, cz)
-/// (eq. 2). F's axes turn with the ring body (`axes_on="ring"`, a rigid ring) or with the phalanx
+/// the finger on the ring, in F, is f = K d + C ddot with K = diag(kx, ky, kz), C = diag(cx, cy,
+/// cz) (eq. 2). F's axes turn with the ring body (`axes_on="ring"`, a rigid ring) or with the
+/// phalanx
 /// (`axes_on="finger"`: x stays along the finger, which slides inside a padded ring), with F's
 /// orientation at the assembly either way. f acts on the ring at the point of the frame's body
 /// coincident with the other body's point and -f on the other at its point (f on R at the point
@@ -34,14 +35,14 @@ namespace handexo {
 
 struct RingBushingSpec : SpecOf<RingBushingSpec> {
     static constexpr const char* kTypeName = "RingBushing";
-    std::string ring_body;                 ///< exoskeleton part that carries the ring
-    Vec3 ring_location{0, 0, 0};           ///< p_Ro_Fo, m, in R
-    Vec3 ring_orientation{0, 0, 0};        ///< R_RF, body-fixed x-y-z angles, rad
-    std::string finger_body;               ///< phalanx inside the ring
+    std::string ring_body;           ///< exoskeleton part that carries the ring
+    Vec3 ring_location{0, 0, 0};     ///< p_Ro_Fo, m, in R
+    Vec3 ring_orientation{0, 0, 0};  ///< R_RF, body-fixed x-y-z angles, rad
+    std::string finger_body;         ///< phalanx inside the ring
     /// "ring": the axes turn with the ring body; "finger": with the phalanx (x stays along it)
     std::string axes_on = "ring";
-    Vec3 stiffness{500, 10000, 10000};     ///< kx ky kz, N/m (paper Table 2)
-    Vec3 damping{80, 200, 200};            ///< cx cy cz, N*s/m (paper Table 2)
+    Vec3 stiffness{500, 10000, 10000};  ///< kx ky kz, N/m (paper Table 2)
+    Vec3 damping{80, 200, 200};         ///< cx cy cz, N*s/m (paper Table 2)
 };
 
 class Model;
@@ -49,13 +50,13 @@ class RingBushingImpl;
 
 /// Everything the bushing reports at a State (realized to Velocity).
 struct RingBushingOutputs {
-    Vec3 deflection{};       ///< d, m, in F
-    Vec3 deflectionRate{};   ///< ddot, m/s, in F
-    Vec3 forceInRing{};      ///< f, force of the finger on the ring, N, in F
-    Vec3 forceInGround{};    ///< the same force expressed in ground, N
-    double potentialEnergy = 0;  ///< J
-    double power = 0;            ///< dissipated power ddot^T C ddot, W
-    double dissipatedEnergy = 0; ///< J since the start of the run
+    Vec3 deflection{};            ///< d, m, in F
+    Vec3 deflectionRate{};        ///< ddot, m/s, in F
+    Vec3 forceInRing{};           ///< f, force of the finger on the ring, N, in F
+    Vec3 forceInGround{};         ///< the same force expressed in ground, N
+    double potentialEnergy = 0;   ///< J
+    double power = 0;             ///< dissipated power ddot^T C ddot, W
+    double dissipatedEnergy = 0;  ///< J since the start of the run
 };
 
 class RingBushing : public ComponentOf<RingBushingSpec> {

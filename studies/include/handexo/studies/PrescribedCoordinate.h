@@ -20,16 +20,16 @@ namespace handexo {
 
 struct PrescribedCoordinateSpec : SpecOf<PrescribedCoordinateSpec> {
     static constexpr const char* kTypeName = "PrescribedCoordinate";
-    std::string coordinate;            ///< the coordinate to drive (a pin's)
-    std::string shape = "constant";    ///< constant | raised_cosine | file
-    double offset = 0;                 ///< rad: the constant value, or the cosine's base
-    double amplitude = 0;              ///< rad, raised cosine rise
-    double period = 1.5;               ///< s, raised cosine period
-    int cycles = 1;                    ///< raised cosine repetitions (0: for ever)
-    double start_time = 0;             ///< s, raised cosine start
-    std::string file;                  ///< table for shape="file"
-    std::string column;                ///< its column (default: the coordinate's name)
-    bool in_degrees = false;           ///< the table's angles are in degrees
+    std::string coordinate;          ///< the coordinate to drive (a pin's)
+    std::string shape = "constant";  ///< constant | raised_cosine | file
+    double offset = 0;               ///< rad: the constant value, or the cosine's base
+    double amplitude = 0;            ///< rad, raised cosine rise
+    double period = 1.5;             ///< s, raised cosine period
+    int cycles = 1;                  ///< raised cosine repetitions (0: for ever)
+    double start_time = 0;           ///< s, raised cosine start
+    std::string file;                ///< table for shape="file"
+    std::string column;              ///< its column (default: the coordinate's name)
+    bool in_degrees = false;         ///< the table's angles are in degrees
 };
 
 class PrescribedCoordinate : public ComponentOf<PrescribedCoordinateSpec> {

@@ -10,13 +10,13 @@ namespace handexo {
 
 struct StudySettingsSpec : SpecOf<StudySettingsSpec> {
     static constexpr const char* kTypeName = "Study";
-    double duration = 1.5;            ///< s
-    double report_interval = 0.001;   ///< s, one table row (and one load-sharing solve) each
+    double duration = 1.5;           ///< s
+    double report_interval = 0.001;  ///< s, one table row (and one load-sharing solve) each
     /// rk_merson | rk3 | rk_feldberg | semi_explicit_euler2 | cpodes
     std::string integrator = "rk_merson";
-    double accuracy = 1e-4;           ///< relative error per step, for error-controlled integrators
-    double fixed_step = 0;            ///< s; > 0 runs the integrator at this fixed step instead
-    double oscillation_window = 0.15; ///< s, smoothing window of the oscillation index
+    double accuracy = 1e-4;  ///< relative error per step, for error-controlled integrators
+    double fixed_step = 0;   ///< s; > 0 runs the integrator at this fixed step instead
+    double oscillation_window = 0.15;    ///< s, smoothing window of the oscillation index
     double oscillation_threshold = 0.1;  ///< oscillation_index above which a run is "oscillating"
 };
 
