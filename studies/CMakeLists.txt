@@ -5,6 +5,7 @@ handexo_add_library(NAME studies SIMBODY_PCH
         src/IpoptLoadSharingSolver.cpp
         src/LoadSharingProblem.cpp
         src/LoadSharingResult.cpp
+        src/LoadSharingSettings.cpp
         src/LoadSharingSolverFactory.cpp
         src/PrescribedCoordinate.cpp
         src/StudyIntegrator.cpp

@@ -26,14 +26,15 @@ void checkBounds(const AttributeTable& table, const Record& record, const Compon
         const std::vector<double> x = a.numbers(record);
         for (double v : x) {
             if (!std::isfinite(v)) {
-                diagnostics.error(record.where, owner.typeName(), owner.name,
-                                  a.name() + " must be finite (got " + std::to_string(v) + ")");
+                diagnostics.error(
+                    record.where, owner.typeName(), owner.name,
+                    a.name() + " must be finite (got " + detail::formatNumbers(&v, 1) + ")");
             }
         }
         if (x.size() == 1 && std::isfinite(x[0]) && !a.valueBounds().contains(x[0])) {
             diagnostics.error(record.where, owner.typeName(), owner.name,
                               a.name() + " must be " + a.valueBounds().describe(a.unitName()) +
-                                  " (got " + std::to_string(x[0]) + ")");
+                                  " (got " + detail::formatNumbers(&x[0], 1) + ")");
         }
         if (a.type() == ValueType::Direction && x.size() == 3 &&
             x[0] * x[0] + x[1] * x[1] + x[2] * x[2] < 1e-24) {

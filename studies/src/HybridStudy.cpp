@@ -13,6 +13,7 @@
 #include "handexo/devices/Motor.h"
 #include "handexo/muscles/HillMuscle.h"
 #include "handexo/studies/LoadSharingProblem.h"
+#include "handexo/studies/LoadSharingSettings.h"
 #include "handexo/studies/LoadSharingSolverFactory.h"
 #include "handexo/studies/PrescribedCoordinate.h"
 #include "handexo/studies/StudySettings.h"

@@ -44,14 +44,16 @@ nlohmann::json summarizeRun(const Table& table, const StudySummaryInputs& in) {
     s["peak_ring_force_z_extension"] = extension;
     s["peak_motor_angle_deg"] = peakAbs("motor_angle") * 180 / M_PI;
     s["peak_motor_torque"] = peakAbs("motor_torque");
-    // time means of the group means
+    // time means of the group means (columns looked up once)
+    std::vector<const std::vector<double>*> activations;
+    for (const auto& m : in.muscles) activations.push_back(&table.column("activation_" + m));
     double flexors = 0, extensors = 0;
     const std::size_t rows = table.rowCount();
     for (std::size_t r = 0; r < rows; ++r) {
         double f = 0, e = 0;
         int nf = 0, ne = 0;
-        for (std::size_t i = 0; i < in.muscles.size(); ++i) {
-            const double a = table.column("activation_" + in.muscles[i])[r];
+        for (std::size_t i = 0; i < activations.size(); ++i) {
+            const double a = (*activations[i])[r];
             if (!std::isfinite(a)) continue;
             if (in.flexor[i]) {
                 f += a;

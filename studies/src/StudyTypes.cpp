@@ -4,6 +4,7 @@
 #include "handexo/core/Registry.h"
 #include "handexo/devices/DeviceTypes.h"
 #include "handexo/muscles/MuscleTypes.h"
+#include "handexo/studies/LoadSharingSettings.h"
 #include "handexo/studies/PrescribedCoordinate.h"
 #include "handexo/studies/StudySettings.h"
 

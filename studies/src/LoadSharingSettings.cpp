@@ -1,0 +1,42 @@
+#include "handexo/studies/LoadSharingSettings.h"
+
+#include <sstream>
+
+#include "handexo/studies/LoadSharingSolverFactory.h"
+
+namespace handexo {
+
+std::vector<std::string> LoadSharingSettingsSpec::coordinateList() const {
+    std::vector<std::string> names;
+    std::istringstream in(coordinates);
+    for (std::string n; in >> n;) names.push_back(n);
+    return names;
+}
+
+std::shared_ptr<const AttributeTable> LoadSharingSettings::attributes() {
+    using S = LoadSharingSettingsSpec;
+    auto t = AttributeTable::forRecord<S>();
+    t->text("solver", &S::solver)
+        .choices(getLoadSharingSolverNames())
+        .doc("auto: direct QP when p = 2, Ipopt otherwise");
+    t->real("p", &S::p).bounds({1, 1e9, true, true}).doc("activation exponent of eq. 3");
+    t->real("w", &S::w).bounds(Bounds::nonNegative()).doc("residual weight of eq. 3");
+    t->real("a_min", &S::a_min).bounds(Bounds::closed(0, 1)).doc("lower activation bound");
+    t->boolean("include_passive", &S::include_passive)
+        .doc("count passive fibre forces in the muscle moments");
+    t->real("tolerance", &S::tolerance).bounds(Bounds::positive()).doc("Ipopt tolerance (tol)");
+    t->integer("max_iterations", &S::max_iterations)
+        .bounds({1, 1e9, true, true})
+        .doc("iteration limit per frame");
+    t->text("coordinates", &S::coordinates)
+        .doc("space-separated coordinates whose ID torques the muscles balance");
+    return t;
+}
+
+void LoadSharingSettings::validate(Diagnostics& diagnostics) const {
+    if (spec().coordinateList().empty()) error(diagnostics, "coordinates names no coordinate");
+    if (spec().solver == "direct" && spec().p != 2)
+        error(diagnostics, "solver=\"direct\" needs p = 2 (use auto or ipopt)");
+}
+
+}  // namespace handexo
