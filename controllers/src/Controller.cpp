@@ -42,7 +42,7 @@ void Controller::addToSystem(SystemBuilder& builder) const {
     builder.addForce(name(), force.getForceIndex(), impl);
     Motor::attachCommand(builder, fields().motor, impl);
     if (isSampled())
-        builder.system().addEventHandler(new ControllerSampler(*impl, 1.0 / fields().sample_rate));
+        builder.system().addEventHandler(new ControllerSampler(*impl, fields().sample_rate));
 }
 
 void Controller::initState(const Model& model, SimTK::State& state) const {

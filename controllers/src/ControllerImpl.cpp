@@ -171,4 +171,13 @@ Vector& ControllerImpl::updParameters(State& state) const {
     return updDiscrete<Vector>(m_forces, state, m_parameterIndex);
 }
 
+SimTK::Real ControllerSampler::getNextEventTime(const SimTK::State& state,
+                                                bool includeCurrentTime) const {
+    const double t = state.getTime();
+    auto sampleTime = [this](long k) { return double(k) / m_rate; };
+    long k = std::max(0L, long(std::floor(t * m_rate)) - 1);
+    while (sampleTime(k) < t || (sampleTime(k) == t && !includeCurrentTime)) ++k;
+    return sampleTime(k);
+}
+
 }  // namespace handexo

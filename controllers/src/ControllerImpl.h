@@ -52,17 +52,21 @@ private:
     mutable SimTK::ZIndex m_zIndex;
 };
 
-/// Runs ControllerImpl::sample at the controller's rate.
-class ControllerSampler : public SimTK::PeriodicEventHandler {
+/// Runs ControllerImpl::sample at the controller's rate: at t_k = k / rate (k = 0, 1, ...), each
+/// the double nearest the exact sample time, so a sample due at a study's frame time (frame k / 1000
+/// s, say) falls on exactly that double instead of an ulp beside it, where an integrator would be
+/// asked for a step of 1e-16 s (Simbody's PeriodicEventHandler accumulates k * period instead).
+class ControllerSampler : public SimTK::ScheduledEventHandler {
 public:
-    ControllerSampler(const ControllerImpl& impl, double period)
-        : SimTK::PeriodicEventHandler(period), m_impl(impl) {}
+    ControllerSampler(const ControllerImpl& impl, double rate) : m_impl(impl), m_rate(rate) {}
     void handleEvent(SimTK::State& state, SimTK::Real, bool&) const override {
         m_impl.sample(state);
     }
+    SimTK::Real getNextEventTime(const SimTK::State& state, bool includeCurrentTime) const override;
 
 private:
     const ControllerImpl& m_impl;
+    double m_rate;  // Hz
 };
 
 }  // namespace handexo

@@ -6,9 +6,9 @@
 <handexo version="1">
   <include file="../hand_exo.xml"/>
 
-  <!-- semi-explicit Euler (2nd order, error-controlled) at 1e-3 matches an RK-Merson run at 1e-8
-       to 0.1% in peak ring force and 0.001 deg in motor angle, 4x faster (models/README.md) -->
-  <Study name="study" duration="1.5" report_interval="0.001" integrator="semi_explicit_euler2"
+  <!-- CPodes (implicit BDF) at 1e-3 matches an RK-Merson run at 1e-8 to 0.02% in peak ring
+       force, with a tenth of the realizations (models/README.md) -->
+  <Study name="study" duration="1.5" report_interval="0.001" integrator="cpodes"
          accuracy="1e-3"/>
 
   <!-- the ID joints: a raised cosine (smooth, symmetric) for the MCP, the others held -->

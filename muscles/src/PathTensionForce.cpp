@@ -2,16 +2,30 @@
 
 namespace handexo::detail {
 
+double PathTensionImpl::Ramp::at(double t) const {
+    if (t >= start + duration) return to;
+    if (t <= start) return from;
+    return from + (to - from) * (t - start) / duration;
+}
+
 void PathTensionImpl::realizeTopology(SimTK::State& state) const {
-    m_tensionIndex = allocateDiscrete(m_forces, state, SimTK::Stage::Dynamics, 0.0);
+    m_tensionIndex = allocateDiscrete(m_forces, state, SimTK::Stage::Dynamics, Ramp{});
+}
+
+const PathTensionImpl::Ramp& PathTensionImpl::getRamp(const SimTK::State& state) const {
+    return getDiscrete<Ramp>(m_forces, state, m_tensionIndex);
 }
 
 double PathTensionImpl::getTension(const SimTK::State& state) const {
-    return getDiscrete<double>(m_forces, state, m_tensionIndex);
+    return getRamp(state).at(state.getTime());
 }
 
 void PathTensionImpl::setTension(SimTK::State& state, double tension) const {
-    updDiscrete<double>(m_forces, state, m_tensionIndex) = tension;
+    setRamp(state, Ramp{tension, tension, 0, 0});
+}
+
+void PathTensionImpl::setRamp(SimTK::State& state, const Ramp& ramp) const {
+    updDiscrete<Ramp>(m_forces, state, m_tensionIndex) = ramp;
 }
 
 void PathTensionImpl::calcForce(const SimTK::State& state,

@@ -13,6 +13,9 @@ namespace handexo::detail {
 /// vector from start to end), so the path's ends are pulled together. T is a discrete variable of
 /// the force subsystem that invalidates Stage::Dynamics; its default is 0 N.
 /// Generalized force on coordinate q: Q = -T dL/dq = r T (r the moment arm).
+///
+/// T may ramp: T(t) = T0 + (T1 - T0) clamp((t - t0) / d, 0, 1), a continuous function of time,
+/// so a study can hand the muscle a new force without restarting the integrator.
 class PathTensionImpl : public SimTK::Force::Custom::Implementation {
 public:
     PathTensionImpl(const SimTK::SimbodyMatterSubsystem& matter,
@@ -25,8 +28,16 @@ public:
                    SimTK::Vector& mobilityForces) const override;
     SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
 
+    /// T0 -> T1 from t0 over d seconds (d = 0: a step to T1 at t0)
+    struct Ramp {
+        double from = 0, to = 0, start = 0, duration = 0;
+        double at(double t) const;
+    };
+
     double getTension(const SimTK::State& state) const;
     void setTension(SimTK::State& state, double tension) const;
+    void setRamp(SimTK::State& state, const Ramp& ramp) const;
+    const Ramp& getRamp(const SimTK::State& state) const;
 
 private:
     const SimTK::SimbodyMatterSubsystem& m_matter;

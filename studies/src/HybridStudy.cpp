@@ -50,6 +50,15 @@ double statusCode(LoadSharingStatus s) {
     return 4;
 }
 
+// The time of frame k, as the double nearest k * interval: k / (1 / interval) when the report rate
+// is a whole number of hertz (1 ms: k / 1000), so that frame times and a sampled controller's
+// sample times k / rate coincide exactly where they meet (k * 0.001 can be an ulp off).
+double frameTime(int frame, double interval) {
+    const double rate = 1.0 / interval;
+    if (std::abs(rate - std::round(rate)) < 1e-9 * rate) return frame / std::round(rate);
+    return frame * interval;
+}
+
 }  // namespace
 
 struct HybridStudy::Parts {
@@ -197,11 +206,15 @@ StudyRun HybridStudy::run(const SimTK::State& initial,
         return seconds;
     };
     for (int frame = 0; frame < frames; ++frame) {
-        const double t = frame * settings.report_interval;
+        const double t = frameTime(frame, settings.report_interval);
         Clock::time_point clock = Clock::now();
         if (frame > 0) stepper.stepTo(t);
         integrationTime += lap(clock);
         const SimTK::State& s = integrator->getState();
+        if (std::abs(s.getTime() - t) > 1e-9 * std::max(1.0, t))
+            throw std::runtime_error("the integrator stopped at t = " +
+                                     std::to_string(s.getTime()) + " s instead of the frame at " +
+                                     std::to_string(t) + " s");
         model.system().realize(s, SimTK::Stage::Acceleration);
         model.matter().findMotionForces(s, motionForces);
         inverseTime += lap(clock);
@@ -261,15 +274,13 @@ StudyRun HybridStudy::run(const SimTK::State& initial,
         row[c++] = result.iterations;
         table.appendRow(row);
 
-        // held forces of the muscles that pull on free bodies, for the next interval
-        bool changed = false;
-        for (int i = 0; i < nm; ++i) {
-            if (!p.lagged[i] || !have) continue;
-            SimTK::State& advanced = integrator->updAdvancedState();
-            tensions[i].set(advanced, result.forces[i]);
-            changed = true;
-        }
-        if (changed) integrator->reinitialize(SimTK::Stage::Dynamics, false);
+        // the muscles that pull on free bodies ramp to their solved force over the next interval:
+        // continuous in time, so the integrator goes on without a restart (the frame's state is
+        // the integrator's own, as interpolation is off)
+        for (int i = 0; i < nm; ++i)
+            if (p.lagged[i] && have)
+                tensions[i].rampTo(integrator->updAdvancedState(), result.forces[i],
+                                   settings.report_interval);
         recordTime += lap(clock);
 
         if (progress) {

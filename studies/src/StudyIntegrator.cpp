@@ -25,9 +25,11 @@ std::unique_ptr<SimTK::Integrator> makeStudyIntegrator(const SimTK::MultibodySys
     integrator->setAccuracy(settings.accuracy);
     integrator->setConstraintTolerance(std::min(1e-8, settings.accuracy));
     if (settings.fixed_step > 0) integrator->setFixedStepSize(settings.fixed_step);
-    // a frame ends exactly at each report time
-    integrator->setFinalTime(settings.duration);
+    // A frame ends exactly at each report time and is a true integrator state, never an
+    // interpolated one: the study changes the state's muscle tensions there (HybridStudy). No
+    // final time is set: CPodes, with one and without interpolation, stops a frame short of it.
     integrator->setReturnEveryInternalStep(false);
+    integrator->setAllowInterpolation(false);
     return integrator;
 }
 

@@ -11,8 +11,8 @@ std::shared_ptr<const AttributeTable> StudySettings::attributes() {
         .bounds(Bounds::positive())
         .doc("time between table rows (each with one load-sharing solve)");
     t->text("integrator", &S::integrator)
-        .choices({"rk_merson", "rk3", "rk_feldberg", "semi_explicit_euler2", "cpodes"})
-        .doc("Simbody integrator");
+        .choices({"cpodes", "rk_merson", "rk3", "rk_feldberg", "semi_explicit_euler2"})
+        .doc("Simbody integrator (cpodes: implicit BDF, for the stiff ring springs)");
     t->real("accuracy", &S::accuracy)
         .bounds(Bounds::positive())
         .doc("relative accuracy of error-controlled integration");

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "ControllerImpl.h"
 #include "handexo/controllers/Controller.h"
 #include "handexo/controllers/Controllers.h"
 #include "handexo/core/Model.h"
@@ -180,4 +181,31 @@ TEST(AdmittanceController, SampledLoopUsesReadingsDelaySecondsOld) {
     EXPECT_EQ(late[1], 0);
     // at t = 0.02 s it acts on the reading taken at t = 0, as the undelayed loop did at t = 0
     EXPECT_NEAR(late[2], now[0], 1e-12 * now[0]);
+}
+
+TEST(Controller, SamplesFallOnTheNearestDoubleOfKOverRate) {
+    // k / rate exactly, so a sample due at a frame time (1.4 s = 217 / 155 s = 1400 / 1000 s) is
+    // that frame's double, not one ulp beside it as 217 * (1 / 155) or 1400 * 0.001 can be
+    const auto r = registry();
+    Model model(readModelString(rig(kNoRing,
+                                    "<PDController name=\"pd\" ring_gear=\"motor_angle\" "
+                                    "gear_ratio=\"1\" kp=\"0.04\" target_angle=\"0.5\" "
+                                    "sample_rate=\"155\"/>"),
+                                r),
+                r);
+    const auto& impl = dynamic_cast<const ControllerImpl&>(*model.built().customForce("pd"));
+    const ControllerSampler sampler(impl, 155);
+    SimTK::State s = model.initialState();
+    s.setTime(0);
+    EXPECT_EQ(sampler.getNextEventTime(s, true), 0.0);
+    EXPECT_EQ(sampler.getNextEventTime(s, false), 1.0 / 155);
+    s.setTime(1.39999);
+    EXPECT_EQ(sampler.getNextEventTime(s, false), 1400.0 / 1000);
+    s.setTime(1.4);
+    EXPECT_EQ(sampler.getNextEventTime(s, true), 1.4);
+    EXPECT_EQ(sampler.getNextEventTime(s, false), 218.0 / 155);
+    for (int k = 0; k < 2000; ++k) {  // never stuck, never skipping a sample
+        s.setTime(k / 155.0);
+        ASSERT_EQ(sampler.getNextEventTime(s, false), (k + 1) / 155.0) << k;
+    }
 }

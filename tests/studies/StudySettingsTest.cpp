@@ -28,7 +28,7 @@ TEST(StudySettings, NamesTheIntegratorChoices) {
         readModelString(test::modelXml("<Study name=\"study\" integrator=\"euler\"/>"), r, "s.xml");
     });
     EXPECT_EQ(message.rfind("s.xml:2: error: Study 'study': integrator 'euler' is not one of: "
-                            "rk_merson rk3",
+                            "cpodes rk_merson rk3",
                             0),
               0u)
         << message;

@@ -12,9 +12,10 @@
 ///
 /// \par Muscles that pull on free bodies
 /// A muscle that spans a forward-dynamics coordinate (the FDI ulnar head spans the thumb's CMC)
-/// applies its latest solved force to the system: after each frame its tension in the State is
-/// set to a * fmax and the integrator restarts from there (a zero-order hold of one report
-/// interval). The torques that tension already exerts on the prescribed coordinates are added
+/// applies its latest solved force to the system: after each frame its tension in the State ramps
+/// linearly from its present value to the solved a * fmax over the next report interval (a
+/// first-order hold, one frame late). The tension is thus continuous in time and the integrator
+/// never restarts, which keeps an implicit integrator's step size and order. The torques that tension already exerts on the prescribed coordinates are added
 /// back to the ID torques before load sharing, so the muscles balance the whole demand and the
 /// held force is not counted twice.
 

@@ -12,9 +12,11 @@ struct StudySettingsSpec : SpecOf<StudySettingsSpec> {
     static constexpr const char* kTypeName = "Study";
     double duration = 1.5;           ///< s
     double report_interval = 0.001;  ///< s, one table row (and one load-sharing solve) each
-    /// rk_merson | rk3 | rk_feldberg | semi_explicit_euler2 | cpodes
-    std::string integrator = "rk_merson";
-    double accuracy = 1e-4;  ///< relative error per step, for error-controlled integrators
+    /// cpodes | rk_merson | rk3 | rk_feldberg | semi_explicit_euler2. The default, CPodes (BDF,
+    /// Newton), is implicit: the ring spring-dampers on the light gears and thumb make the system
+    /// stiff, which holds explicit methods to steps of ~0.3 ms (models/README.md).
+    std::string integrator = "cpodes";
+    double accuracy = 1e-3;  ///< relative error per step, for error-controlled integrators
     double fixed_step = 0;   ///< s; > 0 runs the integrator at this fixed step instead
     double oscillation_window = 0.15;    ///< s, smoothing window of the oscillation index
     double oscillation_threshold = 0.1;  ///< oscillation_index above which a run is "oscillating"
