@@ -209,3 +209,27 @@ TEST(Controller, SamplesFallOnTheNearestDoubleOfKOverRate) {
         ASSERT_EQ(sampler.getNextEventTime(s, false), (k + 1) / 155.0) << k;
     }
 }
+
+TEST(AdmittanceController, StateAttributesAreItsLawParameters) {
+    const auto r = registry();
+    const ModelSpec spec = readModelString(
+        rig(kNoRing,
+            "<AdmittanceController name=\"adm\" ring_gear=\"motor_angle\" gear_ratio=\"1\" "
+            "m=\"0.01\" c=\"0.01\" kp=\"1\" kd=\"0\"/>"),
+        r);
+    ModelSpec edited = spec;
+    setAttribute(r, *edited.upd("adm"), "m", "10");
+    setAttribute(r, *edited.upd("adm"), "kp", "0.5");
+    Model shared(spec, r);
+    const Controller& adm = *shared.findComponentAs<Controller>("adm");
+    EXPECT_EQ(adm.stateAttributes(), (std::vector<std::string>{"m", "c", "kp", "kd"}));
+    SimTK::State s = shared.initialState();
+    adm.applyStateAttributes(shared, *edited.find("adm"), s);
+    const auto handle = adm.bind(shared);
+    EXPECT_EQ(handle.getParameter(s, "m"), 10.0);
+    EXPECT_EQ(handle.getParameter(s, "c"), 0.01);
+    EXPECT_EQ(handle.getParameter(s, "kp"), 0.5);
+    EXPECT_EQ(handle.getParameter(shared.initialState(), "m"), 0.01);  // its own state only
+    EXPECT_THROW(adm.applyStateAttributes(shared, *edited.find("motor"), s),
+                 std::invalid_argument);
+}

@@ -106,3 +106,25 @@ TEST(Motor, CoordinateMustBeAPin) {
               "m.xml:4: error: Motor 'motor': coordinate 'motor_angle' is not the coordinate of "
               "a PinJoint");
 }
+
+TEST(Motor, StateAttributesActAsARebuiltModelWould) {
+    const auto r = registry();
+    const ModelSpec spec = readModelString(gear("damping=\"0.2\" coulomb_friction=\"0.05\""), r);
+    ModelSpec edited = spec;
+    setAttribute(r, *edited.upd("motor"), "damping", "0.7");
+    setAttribute(r, *edited.upd("motor"), "coulomb_friction", "0.01");
+    Model shared(spec, r), rebuilt(edited, r);
+    const Motor& motor = *shared.findComponentAs<Motor>("motor");
+    SimTK::State a = shared.initialState(), b = rebuilt.initialState();
+    motor.applyStateAttributes(shared, *edited.find("motor"), a);
+    a.updU()[0] = b.updU()[0] = 0.3;
+    shared.system().realize(a, SimTK::Stage::Velocity);
+    rebuilt.system().realize(b, SimTK::Stage::Velocity);
+    const MotorTorques ta = motor.bind(shared).calcTorques(a);
+    const MotorTorques tb = rebuilt.findComponentAs<Motor>("motor")->bind(rebuilt).calcTorques(b);
+    EXPECT_DOUBLE_EQ(ta.damping, tb.damping);
+    EXPECT_DOUBLE_EQ(ta.friction, tb.friction);
+    EXPECT_DOUBLE_EQ(ta.damping, -0.7 * 0.3);
+    EXPECT_THROW(motor.applyStateAttributes(shared, *edited.find("gear"), a),
+                 std::invalid_argument);
+}

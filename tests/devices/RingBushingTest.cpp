@@ -131,3 +131,31 @@ TEST(RingBushing, RejectsNegativeConstants) {
               }).find("b.xml:6: error: RingBushing 'bushing': stiffness and damping must be >= 0"),
               std::string::npos);
 }
+
+TEST(RingBushing, StateAttributesActAsARebuiltModelWould) {
+    // one built system with the constants set in the State == a system built with them
+    const auto r = test::deviceRegistry();
+    const ModelSpec spec = readModelString(test::modelXml(kRingOnPin), r);
+    ModelSpec edited = spec;
+    setAttribute(r, *edited.upd("bushing"), "stiffness", "100 2000 3000");
+    setAttribute(r, *edited.upd("bushing"), "damping", "1 20 30");
+    Model shared(spec, r), rebuilt(edited, r);
+    const RingBushing& bushing = *shared.findComponentAs<RingBushing>("bushing");
+    EXPECT_EQ(bushing.stateAttributes(), (std::vector<std::string>{"stiffness", "damping"}));
+    SimTK::State a = shared.initialState(), b = rebuilt.initialState();
+    bushing.applyStateAttributes(shared, *edited.find("bushing"), a);
+    for (SimTK::State* s : {&a, &b}) {
+        s->updQ()[0] = 0.1;
+        s->updU()[0] = 2.0;
+    }
+    shared.system().realize(a, SimTK::Stage::Velocity);
+    rebuilt.system().realize(b, SimTK::Stage::Velocity);
+    const Vec3 fa = bushing.bind(shared).calcOutputs(a).forceInRing;
+    const Vec3 fb =
+        rebuilt.findComponentAs<RingBushing>("bushing")->bind(rebuilt).calcOutputs(b).forceInRing;
+    for (int i = 0; i < 3; ++i) EXPECT_DOUBLE_EQ(fa[i], fb[i]);
+    EXPECT_GT(std::abs(fa[0]) + std::abs(fa[1]), 0.0);
+    // a spec of another type is refused
+    EXPECT_THROW(bushing.applyStateAttributes(shared, *edited.find("mcp"), a),
+                 std::invalid_argument);
+}

@@ -14,6 +14,7 @@
 /// gear of the ring's exoskeleton part (`ring_gear`), which turns `gear_ratio` times the motor.
 
 #include <memory>
+#include <stdexcept>
 
 #include "handexo/controllers/ControlLaw.h"
 #include "handexo/core/Component.h"
@@ -61,6 +62,9 @@ public:
     /// The law's parameters from the spec, in law().parameterNames() order.
     virtual std::vector<double> parameters() const = 0;
     bool isSampled() const { return fields().sample_rate > 0; }
+    /// Sets all of the law's parameters in `state`, in law().parameterNames() order.
+    void setParameters(const Model& model, SimTK::State& state,
+                       const std::vector<double>& values) const;
 
     class Handle {
     public:
@@ -91,8 +95,25 @@ public:
     const ComponentSpec& baseSpec() const override { return m_spec; }
     const S& spec() const { return m_spec; }
     const ControllerFields& fields() const override { return m_spec; }
+
+private:
+    const S& specOfMyType(const ComponentSpec& spec) const {
+        const auto* s = dynamic_cast<const S*>(&spec);
+        if (!s)
+            throw std::invalid_argument(typeName() + " '" + name() + "': given a " +
+                                        spec.typeName() + " spec");
+        return *s;
+    }
+
+public:
     const ControlLaw& law() const override { return m_law; }
     std::vector<double> parameters() const override { return m_spec.parameters(); }
+    /// the law's parameters, by their attribute names (S::parameterAttributes())
+    std::vector<std::string> stateAttributes() const override { return S::parameterAttributes(); }
+    void applyStateAttributes(const Model& model, const ComponentSpec& spec,
+                              SimTK::State& state) const override {
+        setParameters(model, state, specOfMyType(spec).parameters());
+    }
 
 private:
     S m_spec;

@@ -9,6 +9,7 @@
 /// Everything that changes during a run lives in the SimTK::State, never in the component.
 
 #include <nlohmann/json_fwd.hpp>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -61,6 +62,14 @@ public:
     virtual void summarize(const Model& model, const SimTK::State& state,
                            nlohmann::json& summary) const {}
 
+    /// Attributes whose values this component keeps in the State (Instance stage), so that one
+    /// built system serves runs that differ in them (a parametric sweep). Default: none.
+    virtual std::vector<std::string> stateAttributes() const { return {}; }
+    /// Writes the stateAttributes() values of `spec` (a spec of this component's type, e.g. an
+    /// edited copy of its own) into `state`. Throws std::invalid_argument for another type.
+    virtual void applyStateAttributes(const Model& model, const ComponentSpec& spec,
+                                      SimTK::State& state) const {}
+
     /// Reports a problem attributed to this component at its file:line.
     void error(Diagnostics& diagnostics, const std::string& message) const;
 };
@@ -72,6 +81,16 @@ public:
     explicit ComponentOf(Spec spec) : m_spec(std::move(spec)) {}
     const ComponentSpec& baseSpec() const override { return m_spec; }
     const Spec& spec() const { return m_spec; }
+
+protected:
+    /// `spec` as this component's spec type (for applyStateAttributes); invalid_argument if not.
+    const Spec& specOfMyType(const ComponentSpec& spec) const {
+        const auto* s = dynamic_cast<const Spec*>(&spec);
+        if (!s)
+            throw std::invalid_argument(typeName() + " '" + name() + "': given a " +
+                                        spec.typeName() + " spec");
+        return *s;
+    }
 
 private:
     Spec m_spec;

@@ -48,6 +48,10 @@ public:
     void connect(ConnectContext& context) override;
     std::vector<std::string> requiredComponents() const override { return {m_joint}; }
     void addToSystem(SystemBuilder& builder) const override;
+    /// damping and coulomb_friction
+    std::vector<std::string> stateAttributes() const override;
+    void applyStateAttributes(const Model& model, const ComponentSpec& spec,
+                              SimTK::State& state) const override;
     void describe(const Model& model, const SimTK::State& state,
                   nlohmann::json& out) const override;
 

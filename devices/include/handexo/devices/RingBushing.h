@@ -69,6 +69,10 @@ public:
     }
     void addToSystem(SystemBuilder& builder) const override;
     void initState(const Model& model, SimTK::State& state) const override;
+    /// stiffness and damping
+    std::vector<std::string> stateAttributes() const override;
+    void applyStateAttributes(const Model& model, const ComponentSpec& spec,
+                              SimTK::State& state) const override;
     void describe(const Model& model, const SimTK::State& state,
                   nlohmann::json& out) const override;
 
