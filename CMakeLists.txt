@@ -12,6 +12,7 @@ endif()
 
 option(HANDEXO_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(HANDEXO_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(HANDEXO_WITH_MPI "handexo sweep under mpirun (Debian libopenmpi-dev)" OFF)
 option(HANDEXO_USE_PCH "Precompile Simbody.h (cuts a clean build on 2 cores)" ON)
 
 include(GNUInstallDirs)

@@ -15,5 +15,7 @@ const Registry& registry();
 void addValidateCommand(CLI::App& app);
 void addRunCommand(CLI::App& app);
 void addSchemaCommand(CLI::App& app);
+void addSweepCommand(CLI::App& app);
+void addMergeCommand(CLI::App& app);
 
 }  // namespace handexo::cli

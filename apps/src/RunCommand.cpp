@@ -1,15 +1,14 @@
 // handexo run STUDY.xml --out DIR [--set component.attribute=value ...] [--quiet]
 
-#include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "Commands.h"
 #include "Progress.h"
-#include "handexo/core/AtomicFile.h"
 #include "handexo/core/Model.h"
 #include "handexo/core/XmlModel.h"
 #include "handexo/studies/HybridStudy.h"
+#include "handexo/studies/RunFiles.h"
 
 namespace handexo::cli {
 
@@ -31,13 +30,6 @@ void applySettings(ModelSpec& spec, const std::vector<std::string>& settings) {
         setAttribute(registry(), *target, setting.substr(dot + 1, eq - dot - 1),
                      setting.substr(eq + 1));
     }
-}
-
-void writeRun(const StudyRun& run, const std::string& dir) {
-    std::filesystem::create_directories(dir);
-    writeCsv(run.table, dir + "/timeseries.csv");
-    writeSto(run.table, dir + "/timeseries.sto");
-    writeFileAtomically(dir + "/summary.json", run.summary.dump(2) + "\n");
 }
 
 }  // namespace
@@ -62,7 +54,7 @@ void addRunCommand(CLI::App& app) {
         HybridStudy study(model);
         ProgressBar bar("run", o->quiet);
         const StudyRun run = study.run(model.initialState(), [&](double f) { bar.update(f); });
-        writeRun(run, o->out);
+        writeRunFiles(run, o->out);
         if (!o->quiet)
             std::cerr << "wrote " << o->out << "/timeseries.csv, timeseries.sto, summary.json\n";
     });

@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
     handexo::cli::addValidateCommand(app);
     handexo::cli::addSchemaCommand(app);
     handexo::cli::addRunCommand(app);
+    handexo::cli::addSweepCommand(app);
+    handexo::cli::addMergeCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

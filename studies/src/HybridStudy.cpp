@@ -3,11 +3,13 @@
 #include <Eigen/Dense>
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include "StudyIntegrator.h"
 #include "StudySummary.h"
 #include "handexo/controllers/Controller.h"
 #include "handexo/core/Model.h"
+#include "handexo/core/ModelSpec.h"
 #include "handexo/core/SystemBuilder.h"
 #include "handexo/devices/LoadCell.h"
 #include "handexo/devices/Motor.h"
@@ -63,8 +65,8 @@ double frameTime(int frame, double interval) {
 
 struct HybridStudy::Parts {
     const Model* model = nullptr;
-    const StudySettingsSpec* settings = nullptr;
-    const LoadSharingSettingsSpec* sharing = nullptr;
+    std::optional<StudySettingsSpec> settings;
+    std::optional<LoadSharingSettingsSpec> sharing;
     const Controller* controller = nullptr;
     const Motor* motor = nullptr;
     const LoadCell* cell = nullptr;
@@ -76,11 +78,22 @@ struct HybridStudy::Parts {
     std::string driven;                      // the first prescribed coordinate (mcp_flexion)
 };
 
-HybridStudy::HybridStudy(const Model& model) : m_parts(std::make_unique<Parts>()) {
+HybridStudy::HybridStudy(const Model& model) : HybridStudy(model, model.spec()) {}
+
+HybridStudy::HybridStudy(const Model& model, const ModelSpec& settings)
+    : m_parts(std::make_unique<Parts>()) {
     Parts& p = *m_parts;
     p.model = &model;
-    p.settings = &single<StudySettings>(model, "<Study> element").spec();
-    p.sharing = &single<LoadSharingSettings>(model, "<LoadSharing> element").spec();
+    // the settings as `settings` has them (an edited copy of the model's spec, say)
+    const std::string study = single<StudySettings>(model, "<Study> element").name();
+    const std::string sharing = single<LoadSharingSettings>(model, "<LoadSharing> element").name();
+    const auto* studySpec = settings.findAs<StudySettingsSpec>(study);
+    const auto* sharingSpec = settings.findAs<LoadSharingSettingsSpec>(sharing);
+    if (!studySpec || !sharingSpec)
+        throw std::invalid_argument("HybridStudy: the settings have no Study '" + study +
+                                    "' or no LoadSharing '" + sharing + "'");
+    p.settings = *studySpec;
+    p.sharing = *sharingSpec;
     p.controller = &single<Controller>(model, "controller");
     p.motor = model.findComponentAs<Motor>(p.controller->fields().motor);
     p.cell = model.findComponentAs<LoadCell>(p.controller->fields().load_cell);

@@ -7,6 +7,7 @@
 #include "handexo/studies/LoadSharingSettings.h"
 #include "handexo/studies/PrescribedCoordinate.h"
 #include "handexo/studies/StudySettings.h"
+#include "handexo/studies/Sweep.h"
 
 namespace handexo {
 
@@ -17,6 +18,8 @@ void registerStudyTypes(Registry& r) {
         "muscle load sharing (paper eq. 3) at every frame", LoadSharingSettings::attributes());
     r.add<PrescribedCoordinateSpec, PrescribedCoordinate>(
         "drives a coordinate along a trajectory (an ID joint)", PrescribedCoordinate::attributes());
+    r.add<SweepSpec, Sweep>("a parametric study over study files (a sweep file's one element)",
+                            Sweep::attributes());
 }
 
 void registerAllTypes(Registry& r) {

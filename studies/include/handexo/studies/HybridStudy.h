@@ -32,6 +32,7 @@ class State;
 namespace handexo {
 
 class Model;
+class ModelSpec;
 
 /// A finished run: the table (one row per frame) and its summary.
 struct StudyRun {
@@ -45,6 +46,10 @@ public:
     /// motor, load cell and controller, the muscles, LoadSharing). Throws InputError naming what
     /// is missing.
     explicit HybridStudy(const Model& model);
+    /// The same, with the Study and LoadSharing settings taken from `settings` (an edited copy of
+    /// model.spec(), say): they are not part of the Simbody system, so a sweep varies them per
+    /// run on one built model. `settings` is copied; it need not outlive the study.
+    HybridStudy(const Model& model, const ModelSpec& settings);
     ~HybridStudy();
 
     /// Runs from `initial` (a state of the model, e.g. model.initialState() with parameters set).

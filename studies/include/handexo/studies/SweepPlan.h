@@ -1,0 +1,63 @@
+#pragma once
+/// \file
+/// A sweep expanded into its cases (Sweep.h gives the file format).
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace handexo {
+
+class Registry;
+struct SweepSpec;
+
+/// COMPONENT.ATTRIBUTE=VALUE
+struct SweepSetting {
+    std::string component, attribute, value;
+    std::string parameter() const { return component + "." + attribute; }
+    std::string text() const { return parameter() + "=" + value; }
+    bool operator==(const SweepSetting& o) const {
+        return component == o.component && attribute == o.attribute && value == o.value;
+    }
+};
+
+/// One run of a sweep.
+struct SweepCase {
+    /// Stable and unique within the sweep: the case's name, or its swept settings joined
+    /// ("controller.kp=1,controller.m=0.01"); file-name safe (other characters become '_').
+    std::string id;
+    std::string study;                   ///< study file, absolute
+    std::vector<SweepSetting> settings;  ///< applied in order: the sweep's Sets, then the case's
+    bool operator==(const SweepCase& o) const {
+        return id == o.id && study == o.study && settings == o.settings;
+    }
+};
+
+struct SweepPlan {
+    std::string name;
+    std::string sourceFile;               ///< the sweep file
+    std::vector<std::string> parameters;  ///< every parameter a case sets, first-seen order
+    std::vector<SweepCase> cases;         ///< explicit cases, then the axes' cases
+
+    /// The cases of shard k of n (1 <= k <= n): every n-th case from the (k-1)-th, so shards
+    /// are disjoint, cover the plan and are balanced along each axis.
+    std::vector<std::size_t> shard(int k, int n) const;
+    nlohmann::json toJson() const;
+    static SweepPlan fromJson(const nlohmann::json& j);
+    bool operator==(const SweepPlan& o) const {
+        return name == o.name && parameters == o.parameters && cases == o.cases;
+    }
+};
+
+/// Expands `spec` (read from `sourceFile`). Throws InputError at the element's file:line for a
+/// malformed parameter or setting, a range it cannot make, zipped axes of unequal lengths or two
+/// cases with one id.
+SweepPlan planSweep(const SweepSpec& spec, const std::string& sourceFile);
+
+/// Reads a sweep file (exactly one `<Sweep>`) and expands it. Throws InputError.
+SweepPlan readSweepFile(const std::string& path, const Registry& registry);
+
+/// "COMPONENT.ATTRIBUTE=VALUE" -> its parts; InputError naming `what` when malformed.
+SweepSetting parseSweepSetting(const std::string& text, const std::string& what);
+
+}  // namespace handexo

@@ -1,0 +1,53 @@
+#pragma once
+/// \file
+/// The folder of a sweep and its one-row-per-case summary.
+///
+/// \par Layout
+/// `DIR/plan.json` (the expanded plan), and for each case `DIR/cases/ID/`: `case.json` (what
+/// the case is), then either the run's files (RunFiles.h; `summary.json` written last) or
+/// `failed.json` (`{"message": ...}`). A case is complete when one of those two is there and its
+/// case.json matches the plan.
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "handexo/studies/SweepPlan.h"
+
+namespace handexo {
+
+/// A case's folder in sweep folder `dir`.
+std::string caseDir(const std::string& dir, const SweepCase& c);
+
+/// What `case.json` says of a case: id, study file name, settings.
+nlohmann::json caseRecord(const SweepCase& c);
+
+/// What a case folder holds.
+struct CaseOutcome {
+    enum class Status { Missing, Done, Failed };
+    Status status = Status::Missing;
+    std::string message;      ///< Failed: why
+    nlohmann::json summary;   ///< Done: its summary.json
+};
+/// The outcome of case `c` in sweep folder `dir` (Missing when absent, incomplete or stale).
+CaseOutcome readCaseOutcome(const std::string& dir, const SweepCase& c);
+std::string toString(CaseOutcome::Status s);
+
+/// Writes `path` (CSV, atomically): one row per case of `cases` (indices into plan.cases, in
+/// that order), each from the first of `dirs` that holds it complete. Columns: `case`,
+/// `status` (done | failed | missing), `message`, `study` (file name), one per plan parameter
+/// (the case's value), then every key of the cases' summary.json, nested keys joined by '.', in
+/// sorted order. Numbers as %.15g. The same case files give the same bytes, whichever folders
+/// (shards) they sit in. Returns the number of rows that are not done.
+int writeSweepSummary(const SweepPlan& plan, const std::vector<std::size_t>& cases,
+                      const std::vector<std::string>& dirs, const std::string& path);
+
+/// A summary.json flattened to key -> text (nested keys joined by '.').
+void flattenSummary(const nlohmann::json& j, const std::string& prefix,
+                    std::vector<std::pair<std::string, std::string>>& out);
+
+/// Reads `dir`/plan.json; throws InputError naming the file.
+SweepPlan readSweepPlan(const std::string& dir);
+
+}  // namespace handexo

@@ -1,0 +1,239 @@
+#include "handexo/studies/ParametricStudy.h"
+
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include "handexo/core/AtomicFile.h"
+#include "handexo/core/Model.h"
+#include "handexo/core/Registry.h"
+#include "handexo/core/XmlModel.h"
+#include "handexo/studies/HybridStudy.h"
+#include "handexo/studies/RunFiles.h"
+#include "handexo/studies/SweepSummary.h"
+
+namespace handexo {
+
+namespace {
+
+// where a parameter's value goes
+enum class Target { State, Settings, Rebuild };
+
+std::string withoutDegrees(const std::string& attribute) {
+    const std::string suffix = "_deg";
+    return attribute.size() > suffix.size() &&
+                   attribute.compare(attribute.size() - suffix.size(), suffix.size(), suffix) == 0
+               ? attribute.substr(0, attribute.size() - suffix.size())
+               : attribute;
+}
+
+}  // namespace
+
+struct ParametricStudy::Impl {
+    SweepPlan plan;
+    const Registry& registry;
+    std::map<std::string, ModelSpec> studies;                      // by path, read once
+    std::map<std::pair<std::string, std::string>, Target> targets;  // (study, parameter)
+
+    // the built models, one per study and set of rebuilding settings
+    struct Built {
+        std::once_flag once;
+        std::shared_ptr<const Model> model;
+        std::string error;
+    };
+    mutable std::mutex builtMutex;
+    mutable std::map<std::string, std::unique_ptr<Built>> built;
+
+    Impl(SweepPlan p, const Registry& r) : plan(std::move(p)), registry(r) {}
+
+    Target classify(const std::string& study, const SweepSetting& s) {
+        const auto key = std::make_pair(study, s.parameter());
+        if (const auto it = targets.find(key); it != targets.end()) return it->second;
+        const ModelSpec& spec = studies.at(study);
+        const ComponentSpec* component = spec.find(s.component);
+        const SourceLocation where{plan.sourceFile, 0};
+        if (!component) {
+            const std::string guess = closestName(s.component, spec.names());
+            throw InputError(where, "Sweep", plan.name,
+                             "parameter '" + s.parameter() + "': " + study + " has no component '" +
+                                 s.component + "'" +
+                                 (guess.empty() ? "" : "; did you mean '" + guess + "'?"));
+        }
+        const ComponentType& type = registry.get(component->typeName());
+        const std::string attribute = withoutDegrees(s.attribute);
+        if (!type.attributes->find(attribute)) {
+            const std::string guess = closestName(attribute, type.attributes->names());
+            throw InputError(where, "Sweep", plan.name,
+                             "parameter '" + s.parameter() + "': " + component->typeName() +
+                                 " has no attribute '" + s.attribute + "'" +
+                                 (guess.empty() ? "" : "; did you mean '" + guess + "'?"));
+        }
+        const std::unique_ptr<Component> probe = type.build(*component);
+        const auto state = probe->stateAttributes();
+        Target t = Target::Rebuild;
+        if (probe->kind() == ComponentKind::Setting)
+            t = Target::Settings;
+        else if (std::find(state.begin(), state.end(), attribute) != state.end())
+            t = Target::State;
+        targets[key] = t;
+        return t;
+    }
+
+    std::shared_ptr<const Model> modelFor(const SweepCase& c) const {
+        std::string key = c.study;
+        std::vector<const SweepSetting*> rebuild;
+        for (const auto& s : c.settings)
+            if (targets.at({c.study, s.parameter()}) == Target::Rebuild) {
+                key += "\n" + s.text();
+                rebuild.push_back(&s);
+            }
+        Built* b = nullptr;
+        {
+            std::lock_guard<std::mutex> lock(builtMutex);
+            auto& slot = built[key];
+            if (!slot) slot = std::make_unique<Built>();
+            b = slot.get();
+        }
+        std::call_once(b->once, [&] {
+            try {
+                ModelSpec spec = studies.at(c.study);
+                for (const SweepSetting* s : rebuild)
+                    setAttribute(registry, *spec.upd(s->component), s->attribute, s->value);
+                b->model = std::make_shared<const Model>(std::move(spec), registry);
+            } catch (const std::exception& e) {
+                b->error = e.what();
+            }
+        });
+        if (!b->model) throw std::runtime_error(b->error);
+        return b->model;
+    }
+
+    // one case, start to finish; throws on failure
+    StudyRun runCase(const SweepCase& c) const {
+        ModelSpec edited = studies.at(c.study);
+        for (const auto& s : c.settings) {
+            try {
+                setAttribute(registry, *edited.upd(s.component), s.attribute, s.value);
+            } catch (const InputError& e) {
+                throw InputError("setting " + s.text() + ": " + e.what());
+            }
+        }
+        const std::shared_ptr<const Model> model = modelFor(c);
+        SimTK::State state = model->initialState();
+        std::set<std::string> applied;
+        for (const auto& s : c.settings)
+            if (targets.at({c.study, s.parameter()}) == Target::State &&
+                applied.insert(s.component).second)
+                model->findComponent(s.component)
+                    ->applyStateAttributes(*model, *edited.find(s.component), state);
+        const HybridStudy study(*model, edited);
+        return study.run(state);
+    }
+};
+
+ParametricStudy::ParametricStudy(SweepPlan plan, const Registry& registry)
+    : m_impl(std::make_unique<Impl>(std::move(plan), registry)) {
+    Impl& m = *m_impl;
+    for (const SweepCase& c : m.plan.cases) {
+        if (!m.studies.count(c.study)) m.studies.emplace(c.study, readModelFile(c.study, registry));
+        for (const auto& s : c.settings) m.classify(c.study, s);
+    }
+}
+
+ParametricStudy::~ParametricStudy() = default;
+
+const SweepPlan& ParametricStudy::plan() const { return m_impl->plan; }
+
+SweepReport ParametricStudy::run(const std::string& dir, const SweepOptions& options) const {
+    namespace fs = std::filesystem;
+    using Clock = std::chrono::steady_clock;
+    const Impl& m = *m_impl;
+    const auto start = Clock::now();
+    SweepReport report;
+    report.cases = m.plan.shard(options.shard, options.shards);
+    fs::create_directories(dir + "/cases");
+    writeFileAtomically(dir + "/plan.json", m.plan.toJson().dump(2) + "\n");
+
+    // what is left to do
+    std::vector<std::size_t> todo;
+    SweepProgress progress;
+    progress.total = int(report.cases.size());
+    for (std::size_t i : report.cases) {
+        const CaseOutcome o = readCaseOutcome(dir, m.plan.cases[i]);
+        const bool complete = o.status == CaseOutcome::Status::Done ||
+                              (o.status == CaseOutcome::Status::Failed && !options.retryFailed);
+        if (complete) {
+            ++progress.done;
+            ++progress.skipped;
+            if (o.status == CaseOutcome::Status::Failed) ++progress.failed;
+        } else {
+            todo.push_back(i);
+        }
+    }
+
+    int jobs = options.jobs > 0 ? options.jobs : int(std::thread::hardware_concurrency());
+    jobs = std::max(1, std::min<int>(jobs, int(todo.size())));
+    std::mutex progressMutex;
+    std::atomic<std::size_t> next{0};
+    double workSeconds = 0;  // summed over the cases run here
+    auto worker = [&] {
+        for (std::size_t k = next++; k < todo.size(); k = next++) {
+            const SweepCase& c = m.plan.cases[todo[k]];
+            const std::string folder = caseDir(dir, c);
+            const auto caseStart = Clock::now();
+            // a folder that cannot be written stops the sweep (the exception leaves the worker)
+            fs::create_directories(folder);
+            fs::remove(folder + "/summary.json");
+            fs::remove(folder + "/failed.json");
+            writeFileAtomically(folder + "/case.json", caseRecord(c).dump(2) + "\n");
+            bool failed = false;
+            try {
+                writeRunFiles(m.runCase(c), folder, options.writeSto);
+            } catch (const std::exception& e) {
+                failed = true;
+                writeFileAtomically(folder + "/failed.json",
+                                    nlohmann::json{{"message", e.what()}}.dump(2) + "\n");
+            }
+            std::lock_guard<std::mutex> lock(progressMutex);
+            ++progress.done;
+            if (failed) ++progress.failed;
+            workSeconds += std::chrono::duration<double>(Clock::now() - caseStart).count();
+            progress.elapsedSeconds = std::chrono::duration<double>(Clock::now() - start).count();
+            const int ranHere = progress.done - progress.skipped;
+            const int left = progress.total - progress.done;
+            const int workers = std::max(1, std::min(left, jobs));
+            progress.remainingSeconds = workSeconds / ranHere * left / workers;
+            if (options.progress) options.progress(progress);
+        }
+    };
+    if (options.progress) options.progress(progress);
+    if (jobs == 1 || todo.size() <= 1) {
+        worker();
+    } else {
+        std::vector<std::thread> pool;
+        std::exception_ptr error;
+        std::mutex errorMutex;
+        for (int j = 0; j < jobs; ++j)
+            pool.emplace_back([&] {
+                try {
+                    worker();
+                } catch (...) {
+                    std::lock_guard<std::mutex> lock(errorMutex);
+                    if (!error) error = std::current_exception();
+                    next = todo.size();  // the others stop after their case
+                }
+            });
+        for (auto& t : pool) t.join();
+        if (error) std::rethrow_exception(error);
+    }
+    writeSweepSummary(m.plan, report.cases, {dir}, dir + "/summary.csv");
+    report.progress = progress;
+    report.wallSeconds = std::chrono::duration<double>(Clock::now() - start).count();
+    return report;
+}
+
+}  // namespace handexo
