@@ -35,11 +35,13 @@ std::string withoutDegrees(const std::string& attribute) {
 
 struct ParametricStudy::Impl {
     SweepPlan plan;
-    const Registry& registry;
+    const Registry registry;  // a copy: the study may outlive the caller's
     std::map<std::string, ModelSpec> studies;                      // by path, read once
     std::map<std::pair<std::string, std::string>, Target> targets;  // (study, parameter)
 
-    // the built models, one per study and set of rebuilding settings
+    // the built models, one per worker, study and set of rebuilding settings. Per worker: two
+    // threads integrating on one Simbody 3.7 System with CPodes derail each other (the explicit
+    // integrators do not), so workers share nothing but the specs.
     struct Built {
         std::once_flag once;
         std::shared_ptr<const Model> model;
@@ -83,8 +85,8 @@ struct ParametricStudy::Impl {
         return t;
     }
 
-    std::shared_ptr<const Model> modelFor(const SweepCase& c) const {
-        std::string key = c.study;
+    std::shared_ptr<const Model> modelFor(const SweepCase& c, int worker) const {
+        std::string key = std::to_string(worker) + "\n" + c.study;
         std::vector<const SweepSetting*> rebuild;
         for (const auto& s : c.settings)
             if (targets.at({c.study, s.parameter()}) == Target::Rebuild) {
@@ -112,8 +114,8 @@ struct ParametricStudy::Impl {
         return b->model;
     }
 
-    // one case, start to finish; throws on failure
-    StudyRun runCase(const SweepCase& c) const {
+    // one case, start to finish, on worker `worker`'s models; throws on failure
+    StudyRun runCase(const SweepCase& c, int worker) const {
         ModelSpec edited = studies.at(c.study);
         for (const auto& s : c.settings) {
             try {
@@ -122,7 +124,7 @@ struct ParametricStudy::Impl {
                 throw InputError("setting " + s.text() + ": " + e.what());
             }
         }
-        const std::shared_ptr<const Model> model = modelFor(c);
+        const std::shared_ptr<const Model> model = modelFor(c, worker);
         SimTK::State state = model->initialState();
         std::set<std::string> applied;
         for (const auto& s : c.settings)
@@ -180,7 +182,7 @@ SweepReport ParametricStudy::run(const std::string& dir, const SweepOptions& opt
     std::mutex progressMutex;
     std::atomic<std::size_t> next{0};
     double workSeconds = 0;  // summed over the cases run here
-    auto worker = [&] {
+    auto worker = [&](int id) {
         for (std::size_t k = next++; k < todo.size(); k = next++) {
             const SweepCase& c = m.plan.cases[todo[k]];
             const std::string folder = caseDir(dir, c);
@@ -192,7 +194,7 @@ SweepReport ParametricStudy::run(const std::string& dir, const SweepOptions& opt
             writeFileAtomically(folder + "/case.json", caseRecord(c).dump(2) + "\n");
             bool failed = false;
             try {
-                writeRunFiles(m.runCase(c), folder, options.writeSto);
+                writeRunFiles(m.runCase(c, id), folder, options.writeSto);
             } catch (const std::exception& e) {
                 failed = true;
                 writeFileAtomically(folder + "/failed.json",
@@ -212,15 +214,15 @@ SweepReport ParametricStudy::run(const std::string& dir, const SweepOptions& opt
     };
     if (options.progress) options.progress(progress);
     if (jobs == 1 || todo.size() <= 1) {
-        worker();
+        worker(0);
     } else {
         std::vector<std::thread> pool;
         std::exception_ptr error;
         std::mutex errorMutex;
         for (int j = 0; j < jobs; ++j)
-            pool.emplace_back([&] {
+            pool.emplace_back([&, j] {
                 try {
-                    worker();
+                    worker(j);
                 } catch (...) {
                     std::lock_guard<std::mutex> lock(errorMutex);
                     if (!error) error = std::current_exception();

@@ -3,11 +3,13 @@
 /// Runs a sweep's cases (SweepPlan.h) on a pool of threads, into a sweep folder
 /// (SweepSummary.h), resuming where a previous run stopped.
 ///
-/// \par One built system per topology
+/// \par One built system per topology and worker
 /// Cases that differ only in values the State holds (Component::stateAttributes) or in the
 /// study's settings (Study, LoadSharing) share one built Model; each case runs on its own State.
 /// A case that changes any other model value gets a Model built for its values, shared with the
-/// cases that change it the same way. Models are built on first use, by the worker that needs one.
+/// cases that change it the same way. Models are built on first use (a few tens of ms), one set
+/// per worker thread: Simbody 3.7's CPodes integrator, the studies' default, does not survive two
+/// threads integrating on one System (measured: both runs stall), the explicit integrators do.
 ///
 /// \par Failures
 /// A case that throws (a bad value, an integrator that fails, a solver error) is recorded in its
@@ -53,6 +55,7 @@ class ParametricStudy {
 public:
     /// Reads every study file of the plan once and checks that each parameter names a component
     /// of its study and an attribute of that component's type; throws InputError otherwise.
+    /// Keeps a copy of `registry`.
     ParametricStudy(SweepPlan plan, const Registry& registry);
     ~ParametricStudy();
 
