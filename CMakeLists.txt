@@ -31,7 +31,7 @@ endif()
 
 # libraries, each depending only on the ones above it
 add_subdirectory(core)
-foreach(library muscles devices controllers studies)
+foreach(library signal muscles devices controllers studies)
     if(EXISTS ${PROJECT_SOURCE_DIR}/${library}/CMakeLists.txt)
         add_subdirectory(${library})
     endif()

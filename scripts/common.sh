@@ -11,7 +11,7 @@ HANDEXO_PACKAGES=(
     build-essential cmake pkg-config
     libsimbody-dev coinor-libipopt-dev libeigen3-dev libtinyxml2-dev
     libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
-    gnuplot-nox
+    gnuplot-nox libmatio-dev
 )
 
 say() { printf '\033[1m==> %s\033[0m\n' "$*" >&2; }

@@ -27,7 +27,7 @@ function(handexo_add_test_suite library)
 endfunction()
 
 handexo_add_test_suite(core handexo::core)
-foreach(library muscles devices controllers studies)
+foreach(library signal muscles devices controllers studies)
     if(TARGET handexo_${library})
         handexo_add_test_suite(${library} handexo::${library})
     endif()

@@ -1,0 +1,20 @@
+# Signal processing of recorded sessions (paper sections 2.4 and 3.1). No Simbody headers here:
+# it builds in seconds.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
+handexo_add_library(NAME signal
+    SOURCES
+        src/Butterworth.cpp
+        src/Cycles.cpp
+        src/Envelope.cpp
+        src/Interpolation.cpp
+        src/LinearFilter.cpp
+        src/Peaks.cpp
+        src/Recording.cpp
+        src/ResamplePoly.cpp
+        src/SessionData.cpp
+        src/SessionPipeline.cpp
+        src/SessionSettings.cpp
+        src/ZeroPhaseFilter.cpp
+    PUBLIC_DEPS handexo::core Eigen3::Eigen
+    PRIVATE_DEPS PkgConfig::MATIO)

@@ -1,0 +1,210 @@
+#include "handexo/signal/Recording.h"
+
+#include <matio.h>
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "handexo/core/AtomicFile.h"
+
+namespace handexo::signal {
+
+namespace {
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+    return s.size() >= suffix.size() &&
+           s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// the lines parseTable takes the header and each row from
+void locateRows(const std::string& text, const std::string& file, Recording& r) {
+    std::istringstream in(text);
+    std::string line;
+    int number = 0;
+    const bool sto = endsWith(file, ".sto") || endsWith(file, ".mot") ||
+                     text.find("\nendheader") != std::string::npos;
+    if (sto) {
+        while (std::getline(in, line)) {
+            ++number;
+            if (!line.empty() && line.back() == '\r') line.pop_back();
+            if (line == "endheader") break;
+        }
+    }
+    std::getline(in, line);
+    r.headerLine = ++number;
+    while (std::getline(in, line)) {
+        ++number;
+        if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+        r.rowLines.push_back(number);
+    }
+}
+
+struct MatCloser {
+    void operator()(mat_t* m) const { Mat_Close(m); }
+};
+struct VarFreer {
+    void operator()(matvar_t* v) const { Mat_VarFree(v); }
+};
+using MatVar = std::unique_ptr<matvar_t, VarFreer>;
+
+// a numeric vector variable as doubles; false if it is not one
+bool numericVector(const matvar_t& v, std::vector<double>& out) {
+    if (v.rank != 2 || (v.dims[0] != 1 && v.dims[1] != 1) || v.isComplex || !v.data) return false;
+    const std::size_t n = v.dims[0] * v.dims[1];
+    out.resize(n);
+    auto copy = [&](auto* p) {
+        for (std::size_t i = 0; i < n; ++i) out[i] = static_cast<double>(p[i]);
+    };
+    switch (v.class_type) {
+        case MAT_C_DOUBLE:
+            copy(static_cast<const double*>(v.data));
+            break;
+        case MAT_C_SINGLE:
+            copy(static_cast<const float*>(v.data));
+            break;
+        case MAT_C_INT8:
+            copy(static_cast<const mat_int8_t*>(v.data));
+            break;
+        case MAT_C_UINT8:
+            copy(static_cast<const mat_uint8_t*>(v.data));
+            break;
+        case MAT_C_INT16:
+            copy(static_cast<const mat_int16_t*>(v.data));
+            break;
+        case MAT_C_UINT16:
+            copy(static_cast<const mat_uint16_t*>(v.data));
+            break;
+        case MAT_C_INT32:
+            copy(static_cast<const mat_int32_t*>(v.data));
+            break;
+        case MAT_C_UINT32:
+            copy(static_cast<const mat_uint32_t*>(v.data));
+            break;
+        case MAT_C_INT64:
+            copy(static_cast<const mat_int64_t*>(v.data));
+            break;
+        case MAT_C_UINT64:
+            copy(static_cast<const mat_uint64_t*>(v.data));
+            break;
+        default:
+            return false;
+    }
+    return true;
+}
+
+Recording readMat(const std::string& path) {
+    std::unique_ptr<mat_t, MatCloser> mat(Mat_Open(path.c_str(), MAT_ACC_RDONLY));
+    if (!mat) {
+        if (!std::ifstream(path))
+            throw InputError(SourceLocation{path, 0}, "", "", "cannot open recording file");
+        throw InputError(SourceLocation{path, 0}, "", "", "not a MATLAB .mat file matio can read");
+    }
+    std::vector<std::string> names;
+    std::vector<std::vector<double>> columns;
+    Diagnostics d;
+    auto add = [&](const std::string& name, const matvar_t& v) {
+        std::vector<double> x;
+        if (!numericVector(v, x)) return;
+        if (!columns.empty() && x.size() != columns.front().size()) {
+            d.error({path, 0}, "", "",
+                    "variable '" + name + "' has " + std::to_string(x.size()) +
+                        " elements, expected " + std::to_string(columns.front().size()) +
+                        " like '" + names.front() + "'");
+            return;
+        }
+        names.push_back(name);
+        columns.push_back(std::move(x));
+    };
+    while (MatVar info{Mat_VarReadNextInfo(mat.get())}) {
+        MatVar v{Mat_VarRead(mat.get(), info->name)};
+        if (!v) continue;
+        if (v->class_type == MAT_C_STRUCT && v->rank == 2 && v->dims[0] * v->dims[1] == 1) {
+            const unsigned n = Mat_VarGetNumberOfFields(v.get());
+            char* const* fields = Mat_VarGetStructFieldnames(v.get());
+            for (unsigned i = 0; i < n; ++i)
+                if (matvar_t* f = Mat_VarGetStructFieldByIndex(v.get(), i, 0)) add(fields[i], *f);
+        } else {
+            add(info->name, *v);
+        }
+    }
+    d.throwIfErrors();
+    if (names.empty())
+        throw InputError(SourceLocation{path, 0}, "", "",
+                         "no numeric vector variables (expected one per column, or a struct of "
+                         "them)");
+    Recording r;
+    r.file = path;
+    r.mat = true;
+    r.table = Table(names);
+    r.table.reserve(columns.front().size());
+    std::vector<double> row(names.size());
+    for (std::size_t i = 0; i < columns.front().size(); ++i) {
+        for (std::size_t c = 0; c < names.size(); ++c) row[c] = columns[c][i];
+        r.table.appendRow(row);
+    }
+    return r;
+}
+
+}  // namespace
+
+SourceLocation Recording::where(std::size_t row) const {
+    if (mat || row >= rowLines.size()) return {file, 0};
+    return {file, rowLines[row]};
+}
+
+std::string Recording::rowName(std::size_t row) const {
+    return (mat ? "element " : "line ") +
+           std::to_string(mat ? row + 1 : (row < rowLines.size() ? rowLines[row] : 0));
+}
+
+const std::vector<double>& Recording::require(const std::string& name,
+                                              const std::string& role) const {
+    if (table.find(name) < 0) {
+        std::string list;
+        for (const auto& c : table.columns()) list += (list.empty() ? "" : ", ") + c;
+        const std::string guess = closestName(name, table.columns());
+        throw InputError(SourceLocation{file, mat ? 0 : headerLine}, "", "",
+                         "no " + std::string(mat ? "variable" : "column") + " '" + name +
+                             "' (expected for " + role + "; the file has: " + list + ")" +
+                             (guess.empty() ? "" : "; did you mean '" + guess + "'?"));
+    }
+    return table.column(name);
+}
+
+Recording readRecording(const std::string& path) {
+    if (endsWith(path, ".mat")) return readMat(path);
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(SourceLocation{path, 0}, "", "", "cannot open recording file");
+    std::ostringstream text;
+    text << in.rdbuf();
+    Recording r;
+    r.file = path;
+    r.table = parseTable(text.str(), path);
+    locateRows(text.str(), path, r);
+    return r;
+}
+
+void writeMat(const Table& table, const std::string& path) {
+    const std::string temporary = path + ".tmp.mat";
+    {
+        std::unique_ptr<mat_t, MatCloser> mat(
+            Mat_CreateVer(temporary.c_str(), nullptr, MAT_FT_MAT5));
+        if (!mat) throw std::runtime_error("cannot create '" + temporary + "'");
+        for (std::size_t c = 0; c < table.columnCount(); ++c) {
+            std::string name = table.columns()[c];
+            for (auto& ch : name)
+                if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+            std::vector<double> data = table.column(c);
+            std::size_t dims[2] = {data.size(), 1};
+            MatVar v{Mat_VarCreate(name.c_str(), MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, data.data(),
+                                   MAT_F_DONT_COPY_DATA)};
+            if (!v || Mat_VarWrite(mat.get(), v.get(), MAT_COMPRESSION_ZLIB) != 0)
+                throw std::runtime_error("cannot write variable '" + name + "' to " + temporary);
+        }
+    }
+    std::filesystem::rename(temporary, path);
+}
+
+}  // namespace handexo::signal

@@ -1,0 +1,104 @@
+#include "handexo/signal/SessionData.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "Format.h"
+
+namespace handexo::signal {
+
+using detail::num;
+
+void checkFinite(const Recording& r, const std::vector<double>& x, const std::string& column) {
+    for (std::size_t i = 0; i < x.size(); ++i)
+        if (!std::isfinite(x[i]))
+            throw InputError(r.where(i), "", "",
+                             "column '" + column + "' " + (r.mat ? r.rowName(i) + " " : "") +
+                                 "is " + num(x[i]) + "; expected a finite number");
+}
+
+void checkTime(const Recording& r, const std::vector<double>& t, const std::string& column,
+               double nominalRate, double tolerance, const std::string& rateAttribute,
+               std::size_t minSamples) {
+    checkFinite(r, t, column);
+    if (t.size() < minSamples)
+        throw InputError(SourceLocation{r.file, 0}, "", "",
+                         "has " + std::to_string(t.size()) + " samples; expected at least " +
+                             std::to_string(minSamples));
+    for (std::size_t i = 1; i < t.size(); ++i)
+        if (!(t[i] > t[i - 1]))
+            throw InputError(r.where(i), "", "",
+                             "column '" + column + "' " + (r.mat ? r.rowName(i) + " " : "") +
+                                 "goes from " + num(t[i - 1]) + " to " + num(t[i]) +
+                                 " s; expected strictly increasing time");
+    const double rate = (t.size() - 1) / (t.back() - t.front());
+    if (std::abs(rate - nominalRate) > tolerance * nominalRate)
+        throw InputError(SourceLocation{r.file, 0}, "", "",
+                         "samples at " + num(rate) + " Hz on average; expected " +
+                             num(nominalRate) + " Hz within " + num(100 * tolerance) +
+                             " % (Session " + rateAttribute + ", rate_tolerance)");
+}
+
+std::vector<std::pair<std::string, std::string>> emgChannelColumns(const std::string& list) {
+    std::vector<std::pair<std::string, std::string>> out;
+    std::istringstream in(list);
+    std::string item;
+    while (in >> item) {
+        const auto eq = item.find('=');
+        if (eq == std::string::npos)
+            out.emplace_back(item, item);
+        else
+            out.emplace_back(item.substr(0, eq), item.substr(eq + 1));
+    }
+    return out;
+}
+
+DeviceData readDeviceData(const SessionSettings& settings) {
+    const SessionSpec& s = settings.session;
+    if (s.device.empty())
+        throw InputError(s.where, SessionSpec::kTypeName, s.name,
+                         "no device file (set device, or give --device)");
+    const Recording r = readRecording(settings.resolve(s.device));
+    DeviceData d;
+    d.file = r.file;
+    d.time = r.require(s.time_column, "the time (Session time_column)");
+    d.position = r.require(s.position_column, "the motor position (Session position_column)");
+    const std::string* forceColumns[3] = {&s.force_x_column, &s.force_y_column, &s.force_z_column};
+    const char* axes = "xyz";
+    for (int k = 0; k < 3; ++k)
+        d.force[k] = r.require(*forceColumns[k], std::string("force ") + axes[k] +
+                                                     " (Session force_" + axes[k] + "_column)");
+    checkTime(r, d.time, s.time_column, s.device_rate, s.rate_tolerance, "device_rate");
+    checkFinite(r, d.position, s.position_column);
+    for (int k = 0; k < 3; ++k) checkFinite(r, d.force[k], *forceColumns[k]);
+    double toRad = 1.0;
+    if (s.position_unit == "deg") toRad = M_PI / 180;
+    if (s.position_unit == "ticks") toRad = 2 * M_PI / s.ticks_per_revolution;
+    for (auto& p : d.position) p *= toRad;
+    return d;
+}
+
+EmgData readEmgData(const SessionSettings& settings) {
+    const SessionSpec& s = settings.session;
+    EmgData e;
+    if (s.emg.empty()) return e;
+    const Recording r = readRecording(settings.resolve(s.emg));
+    e.file = r.file;
+    e.time = r.require(s.emg_time_column, "the EMG time (Session emg_time_column)");
+    auto pairs = emgChannelColumns(s.emg_channels);
+    if (pairs.empty())
+        for (const auto& c : r.table.columns())
+            if (c != s.emg_time_column) pairs.emplace_back(c, c);
+    if (pairs.empty())
+        throw InputError(SourceLocation{r.file, r.mat ? 0 : r.headerLine}, "", "",
+                         "no EMG channel columns besides '" + s.emg_time_column + "'");
+    for (const auto& [channel, column] : pairs) {
+        e.channels.push_back(channel);
+        e.values.push_back(r.require(column, "EMG channel " + channel + " (Session emg_channels)"));
+    }
+    checkTime(r, e.time, s.emg_time_column, s.emg_rate, s.rate_tolerance, "emg_rate");
+    for (std::size_t c = 0; c < pairs.size(); ++c) checkFinite(r, e.values[c], pairs[c].second);
+    return e;
+}
+
+}  // namespace handexo::signal

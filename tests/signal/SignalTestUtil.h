@@ -1,0 +1,28 @@
+#pragma once
+// Shared by the signal tests: scipy's reference vectors (tests/data/signal, made by
+// make_reference.py there) and a relative-error measure.
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "handexo/core/Table.h"
+
+namespace handexo::signal::test {
+
+inline Table reference(const std::string& name) {
+    return readTable(std::string(HANDEXO_TEST_DATA_DIR) + "/signal/" + name);
+}
+
+/// max |a - b| / max |b|: the error relative to the reference's scale.
+inline double relativeError(const std::vector<double>& a, const std::vector<double>& b) {
+    double err = 0, scale = 0;
+    for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
+        err = std::max(err, std::abs(a[i] - b[i]));
+        scale = std::max(scale, std::abs(b[i]));
+    }
+    return scale > 0 ? err / scale : err;
+}
+
+}  // namespace handexo::signal::test
