@@ -1,7 +1,10 @@
 find_package(CLI11 REQUIRED)
-add_executable(handexo src/main.cpp src/Progress.cpp src/Registry.cpp src/RunCommand.cpp
-    src/SchemaCommand.cpp src/ValidateCommand.cpp)
-target_link_libraries(handexo PRIVATE handexo::studies CLI11::CLI11)
-target_compile_definitions(handexo PRIVATE HANDEXO_VERSION="${PROJECT_VERSION}")
+add_executable(handexo src/main.cpp src/CompareCommand.cpp src/ProcessCommand.cpp
+    src/Progress.cpp src/Registry.cpp src/RunCommand.cpp src/SchemaCommand.cpp
+    src/SessionPaths.cpp src/SynthSessionCommand.cpp src/ValidateCommand.cpp)
+target_link_libraries(handexo PRIVATE handexo::studies handexo::signal CLI11::CLI11)
+target_compile_definitions(handexo PRIVATE HANDEXO_VERSION="${PROJECT_VERSION}"
+    HANDEXO_SOURCE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
+    HANDEXO_INSTALLED_MODELS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/handexo/models")
 target_compile_options(handexo PRIVATE ${HANDEXO_WARNINGS})
 install(TARGETS handexo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -7,14 +7,18 @@ handexo_add_library(NAME signal
         src/Butterworth.cpp
         src/Cycles.cpp
         src/Envelope.cpp
+        src/Figures.cpp
         src/Interpolation.cpp
         src/LinearFilter.cpp
         src/Peaks.cpp
         src/Recording.cpp
         src/ResamplePoly.cpp
+        src/SessionComparison.cpp
         src/SessionData.cpp
+        src/SessionOutput.cpp
         src/SessionPipeline.cpp
         src/SessionSettings.cpp
+        src/SessionSynthesis.cpp
         src/ZeroPhaseFilter.cpp
     PUBLIC_DEPS handexo::core Eigen3::Eigen
     PRIVATE_DEPS PkgConfig::MATIO)

@@ -15,5 +15,8 @@ const Registry& registry();
 void addValidateCommand(CLI::App& app);
 void addRunCommand(CLI::App& app);
 void addSchemaCommand(CLI::App& app);
+void addProcessCommand(CLI::App& app);
+void addSynthSessionCommand(CLI::App& app);
+void addCompareCommand(CLI::App& app);
 
 }  // namespace handexo::cli

@@ -13,6 +13,9 @@ int main(int argc, char** argv) {
     handexo::cli::addValidateCommand(app);
     handexo::cli::addSchemaCommand(app);
     handexo::cli::addRunCommand(app);
+    handexo::cli::addProcessCommand(app);
+    handexo::cli::addSynthSessionCommand(app);
+    handexo::cli::addCompareCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

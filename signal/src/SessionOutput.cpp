@@ -1,0 +1,52 @@
+#include "handexo/signal/SessionOutput.h"
+
+#include <filesystem>
+
+#include "handexo/core/AtomicFile.h"
+
+namespace handexo::signal {
+
+std::vector<Figure> sessionFigures(const ProcessedSession& session) {
+    std::vector<Figure> figures;
+    Figure motion{"fig4_motor", "Motor rotation over the closing-opening cycle (mean, +-1 SD)",
+                  "cycles.csv"};
+    motion.panels = {{"motor angle (deg)", "motor_angle_mean", "motor_angle_std"},
+                     {"motor speed (deg/s)", "motor_speed_mean", "motor_speed_std"}};
+    figures.push_back(motion);
+    Figure force{"fig5_force", "Force on the ring load cell (mean, +-1 SD)", "cycles.csv"};
+    for (const char* axis : {"x", "y", "z"})
+        force.panels.push_back({std::string("force ") + axis + " (N)",
+                                std::string("force_") + axis + "_mean",
+                                std::string("force_") + axis + "_std"});
+    figures.push_back(force);
+    if (!session.emgChannels.empty()) {
+        const bool normalised = session.summary.contains("emg_normalised_to");
+        Figure emg{"fig6_emg",
+                   normalised ? "RMS EMG normalised by the maximum mean RMS of " +
+                                    session.summary["emg_normalised_to"].get<std::string>() +
+                                    " (mean, +-1 SD)"
+                              : "RMS EMG (mean, +-1 SD)",
+                   "cycles.csv"};
+        emg.columns = 2;
+        for (const auto& c : session.emgChannels)
+            emg.panels.push_back(
+                {c + (normalised ? " RMS (normalised)" : " RMS"), c + "_mean", c + "_std"});
+        figures.push_back(emg);
+    }
+    return figures;
+}
+
+void writeProcessedSession(const ProcessedSession& session, const std::string& dir,
+                           std::vector<std::string>& warnings) {
+    std::filesystem::create_directories(dir);
+    writeCsv(session.cycleTable, dir + "/cycles.csv");
+    writeSto(session.cycleTable, dir + "/cycles.sto");
+    writeCsv(session.signalTable, dir + "/signals.csv");
+    writeFileAtomically(dir + "/session_summary.json", session.summary.dump(2) + "\n");
+    for (const auto& f : sessionFigures(session)) {
+        std::string why;
+        if (!drawFigure(f, dir, why)) warnings.push_back(why);
+    }
+}
+
+}  // namespace handexo::signal

@@ -1,0 +1,199 @@
+#include "handexo/signal/SessionSynthesis.h"
+
+#include <cmath>
+#include <random>
+#include <sstream>
+
+#include "handexo/core/Diagnostics.h"
+#include "handexo/signal/Butterworth.h"
+#include "handexo/signal/Interpolation.h"
+#include "handexo/signal/LinearFilter.h"
+
+namespace handexo::signal {
+
+namespace {
+
+// portable normals: Box-Muller on mt19937_64's 53-bit uniforms
+class Noise {
+public:
+    explicit Noise(std::uint64_t seed) : m_rng(seed) {}
+    double uniform() { return (m_rng() >> 11) * (1.0 / 9007199254740992.0); }
+    double normal() {
+        if (m_haveSpare) {
+            m_haveSpare = false;
+            return m_spare;
+        }
+        double u = 0;
+        while (u <= 0) u = uniform();
+        const double v = uniform(), r = std::sqrt(-2 * std::log(u));
+        m_spare = r * std::sin(2 * M_PI * v);
+        m_haveSpare = true;
+        return r * std::cos(2 * M_PI * v);
+    }
+
+private:
+    std::mt19937_64 m_rng;
+    bool m_haveSpare = false;
+    double m_spare = 0;
+};
+
+double quantise(double x, double step) {
+    return step > 0 ? std::round(x / step) * step : x;
+}
+
+// unit-RMS noise band-limited by a 4th-order Butterworth band-pass (after a settling stretch)
+std::vector<double> bandNoise(Noise& noise, std::size_t n, const SynthesisSettings& s) {
+    const TransferFunction band =
+        butterHz(4, {s.emg_band_low, s.emg_band_high}, s.emg_rate, FilterType::BandPass);
+    const std::size_t settle = 2000;
+    std::vector<double> white(n + settle);
+    for (auto& w : white) w = noise.normal();
+    std::vector<double> y = lfilter(band, white);
+    y.erase(y.begin(), y.begin() + settle);
+    double ss = 0;
+    for (double v : y) ss += v * v;
+    const double rms = std::sqrt(ss / std::max<std::size_t>(1, y.size()));
+    for (auto& v : y) v /= rms > 0 ? rms : 1;
+    return y;
+}
+
+const std::vector<double>& need(const Table& t, const std::string& column,
+                                const std::string& file) {
+    if (t.find(column) < 0)
+        throw InputError(SourceLocation{file, 1}, "", "",
+                         "no column '" + column +
+                             "' (expected in a study's timeseries: time, motor_angle, "
+                             "ring_force_x/y/z, activation_<muscle>)");
+    return t.column(column);
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::vector<std::string>>> parseChannelMap(
+    const std::string& text) {
+    std::vector<std::pair<std::string, std::vector<std::string>>> out;
+    std::istringstream in(text);
+    std::string item;
+    while (in >> item) {
+        const auto eq = item.find('=');
+        if (eq == std::string::npos || eq == 0 || eq + 1 == item.size())
+            throw InputError("EMG channel map entry '" + item +
+                             "': expected CHANNEL=MUSCLE[+MUSCLE...]");
+        std::vector<std::string> muscles;
+        std::string rest = item.substr(eq + 1), m;
+        std::istringstream parts(rest);
+        while (std::getline(parts, m, '+'))
+            if (!m.empty()) muscles.push_back(m);
+        out.emplace_back(item.substr(0, eq), muscles);
+    }
+    return out;
+}
+
+SynthesizedSession synthesizeSession(const Table& simulation, const std::string& file,
+                                     const SynthesisSettings& s) {
+    const auto& simTime = need(simulation, "time", file);
+    const auto& angle = need(simulation, "motor_angle", file);
+    const std::vector<double>* force[3] = {&need(simulation, "ring_force_x", file),
+                                           &need(simulation, "ring_force_y", file),
+                                           &need(simulation, "ring_force_z", file)};
+    std::vector<std::vector<double>> drive;  // per channel: mean activation at simTime
+    for (const auto& [channel, muscles] : s.channels) {
+        std::vector<double> a(simTime.size(), 0.0);
+        for (const auto& m : muscles) {
+            const auto& am = need(simulation, "activation_" + m, file);
+            for (std::size_t i = 0; i < a.size(); ++i) a[i] += am[i] / muscles.size();
+        }
+        drive.push_back(std::move(a));
+    }
+    if (simTime.size() < 2) throw InputError(SourceLocation{file, 0}, "", "", "has no rows");
+    const double duration = simTime.back() - simTime.front();
+
+    Noise noise(s.seed);
+    SynthesizedSession out;
+    const double tick = 2 * M_PI / s.ticks_per_revolution;
+    auto encoder = [&](double a) {
+        const double ticks = std::round(a / tick) + s.tick_offset;
+        return s.position_unit == "ticks" ? ticks : ticks * tick;
+    };
+
+    // device loop: calibration at rest, then the simulation
+    std::vector<double> stamps;
+    double t = 0;
+    for (int k = 0; k < s.calibration_samples; ++k) {
+        stamps.push_back(quantise(t, s.time_resolution));
+        t += (1 + s.jitter * (2 * noise.uniform() - 1)) / s.device_rate;
+    }
+    out.start = std::ceil(t * s.emg_rate) / s.emg_rate;
+    for (t = out.start; t - out.start <= duration;) {
+        stamps.push_back(quantise(t, s.time_resolution));
+        t += (1 + s.jitter * (2 * noise.uniform() - 1)) / s.device_rate;
+    }
+    std::vector<double> simQueries;
+    for (double st : stamps) simQueries.push_back(simTime.front() + std::max(0.0, st - out.start));
+    const auto angleAt = interpolateLinear(simTime, angle, simQueries);
+    std::array<std::vector<double>, 3> forceAt;
+    for (int k = 0; k < 3; ++k) forceAt[k] = interpolateLinear(simTime, *force[k], simQueries);
+    out.device = Table({"time", "motor_position", "force_x", "force_y", "force_z"});
+    out.device.name = "handexo synthesized device session";
+    out.device.reserve(stamps.size());
+    for (std::size_t i = 0; i < stamps.size(); ++i) {
+        std::vector<double> row{stamps[i], encoder(angleAt[i])};
+        for (int k = 0; k < 3; ++k) {
+            const double load = stamps[i] < out.start ? 0.0 : forceAt[k][i];
+            row.push_back(
+                quantise(load + s.bias[k] + s.force_noise * noise.normal(), s.force_resolution));
+        }
+        out.device.appendRow(row);
+    }
+
+    // EMG at its own clock over the simulation
+    const std::size_t n = static_cast<std::size_t>(std::floor(duration * s.emg_rate + 1e-9)) + 1;
+    std::vector<double> emgTime(n), emgSim(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        emgTime[i] = out.start + i / s.emg_rate;
+        emgSim[i] = simTime.front() + i / s.emg_rate;
+    }
+    std::vector<std::string> columns{"time"};
+    std::vector<std::vector<double>> emg;
+    for (std::size_t c = 0; c < s.channels.size(); ++c) {
+        columns.push_back(s.channels[c].first);
+        const auto a = interpolateLinear(simTime, drive[c], emgSim);
+        const auto carrier = bandNoise(noise, n, s), floor = bandNoise(noise, n, s);
+        std::vector<double> x(n);
+        for (std::size_t i = 0; i < n; ++i)
+            x[i] = quantise(
+                s.emg_amplitude * std::max(0.0, a[i]) * carrier[i] + s.emg_baseline * floor[i],
+                s.emg_resolution);
+        emg.push_back(std::move(x));
+    }
+    out.emg = Table(columns);
+    out.emg.name = "handexo synthesized EMG session";
+    out.emg.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        std::vector<double> row{emgTime[i]};
+        for (const auto& x : emg) row.push_back(x[i]);
+        out.emg.appendRow(row);
+    }
+
+    nlohmann::json channelMap = nlohmann::json::object();
+    for (const auto& [channel, muscles] : s.channels) channelMap[channel] = muscles;
+    out.info = {{"simulation", file},
+                {"seed", s.seed},
+                {"simulation_starts_at_s", out.start},
+                {"device_rate_hz", s.device_rate},
+                {"jitter", s.jitter},
+                {"calibration_samples", s.calibration_samples},
+                {"position_unit", s.position_unit},
+                {"ticks_per_revolution", s.ticks_per_revolution},
+                {"tick_offset", s.tick_offset},
+                {"force_bias_n", s.bias},
+                {"force_noise_n", s.force_noise},
+                {"emg_rate_hz", s.emg_rate},
+                {"emg_amplitude_mv", s.emg_amplitude},
+                {"emg_baseline_mv", s.emg_baseline},
+                {"emg_band_hz", {s.emg_band_low, s.emg_band_high}},
+                {"emg_channels", channelMap}};
+    return out;
+}
+
+}  // namespace handexo::signal
