@@ -28,6 +28,13 @@ SessionComparison compareSession(const Table& simulation, const std::string& sim
         throw InputError(SourceLocation{simulationFile, 0}, "", "", "has fewer than 3 rows");
     const auto& phase = need(cycles, "phase", cyclesFile);
     const int points = static_cast<int>(phase.size());
+    for (const char* n : {"motor_angle", "force_x", "force_y", "force_z"}) {
+        need(cycles, std::string(n) + "_mean", cyclesFile);
+        need(cycles, std::string(n) + "_std", cyclesFile);
+    }
+    if (points < 2)
+        throw InputError(SourceLocation{cyclesFile, 0}, "", "",
+                         "has " + std::to_string(points) + " rows; expected a normalised cycle");
 
     // the simulated angle from full extension, flexion positive
     std::vector<double> angle(rawAngle.size());

@@ -8,7 +8,11 @@
 ///   given) -> the grid -> zero-phase low-pass (4th order, 10 Hz);
 /// - EMG -> zero-phase high-pass (4th order, 20 Hz) -> low-pass (4th order, 500 Hz) -> rational
 ///   resampling to `rate` -> rectified -> centred moving RMS (30 samples) -> interpolated onto
-///   the device grid; normalised by the maximum of `normalise_to`'s (FDI's) cycle-mean envelope;
+///   the device grid; normalised by the maximum of `normalise_to`'s (FDI's) cycle-mean envelope.
+///   The order is the paper's: resampling before rectification low-passes the EMG at rate/2
+///   (175 Hz), so the envelope measures its 20-175 Hz band; normalisation makes that a scale.
+///   The envelope is computed on the whole recording, then cut into cycles (no window edges
+///   at cycle boundaries);
 /// - full extensions by peak detection on the filtered position (its minima by default), with a
 ///   minimum distance and prominence; cycles between consecutive full extensions, rejected when
 ///   their duration is far from the median; every signal cut into the kept cycles, each
