@@ -21,16 +21,16 @@ void checkTime(const Recording& r, const std::vector<double>& t, const std::stri
                double nominalRate, double tolerance, const std::string& rateAttribute,
                std::size_t minSamples) {
     checkFinite(r, t, column);
-    if (t.size() < minSamples)
-        throw InputError(SourceLocation{r.file, 0}, "", "",
-                         "has " + std::to_string(t.size()) + " samples; expected at least " +
-                             std::to_string(minSamples));
     for (std::size_t i = 1; i < t.size(); ++i)
         if (!(t[i] > t[i - 1]))
             throw InputError(r.where(i), "", "",
                              "column '" + column + "' " + (r.mat ? r.rowName(i) + " " : "") +
                                  "goes from " + num(t[i - 1]) + " to " + num(t[i]) +
                                  " s; expected strictly increasing time");
+    if (t.size() < minSamples)
+        throw InputError(SourceLocation{r.file, 0}, "", "",
+                         "has " + std::to_string(t.size()) + " samples; expected at least " +
+                             std::to_string(minSamples));
     const double rate = (t.size() - 1) / (t.back() - t.front());
     if (std::abs(rate - nominalRate) > tolerance * nominalRate)
         throw InputError(SourceLocation{r.file, 0}, "", "",

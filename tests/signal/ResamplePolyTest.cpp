@@ -9,13 +9,14 @@ using namespace handexo::signal;
 using handexo::signal::test::reference;
 using handexo::signal::test::relativeError;
 
+// The issue asks for 1e-9; the sums differ from scipy's only in rounding (~1e-15).
 TEST(ResamplePoly, EqualsScipy) {
     const std::vector<double> x = reference("resample_in.csv").column("x");
     const auto y = resamplePoly(x, 7, 40);
     const auto ref = reference("resample_7_40.csv").column("y");
     ASSERT_EQ(y.size(), ref.size());  // ceil(2001 * 7 / 40) = 351
     EXPECT_EQ(y.size(), 351u);
-    EXPECT_LT(relativeError(y, ref), 1e-9);
+    EXPECT_LT(relativeError(y, ref), 1e-13);
     // 350 / 2000 reduces to 7 / 40
     EXPECT_LT(relativeError(resamplePoly(x, 350, 2000), ref), 1e-15);
 
@@ -23,13 +24,13 @@ TEST(ResamplePoly, EqualsScipy) {
     const auto up = resamplePoly(head, 3, 2);
     const auto refUp = reference("resample_3_2.csv").column("y");
     ASSERT_EQ(up.size(), refUp.size());
-    EXPECT_LT(relativeError(up, refUp), 1e-9);
+    EXPECT_LT(relativeError(up, refUp), 1e-13);
 
     const std::vector<double> h500(x.begin(), x.begin() + 500);
     const auto odd = resamplePoly(h500, 350, 155);
     const auto refOdd = reference("resample_350_155.csv").column("y");
     ASSERT_EQ(odd.size(), refOdd.size());
-    EXPECT_LT(relativeError(odd, refOdd), 1e-9);
+    EXPECT_LT(relativeError(odd, refOdd), 1e-13);
 }
 
 TEST(ResamplePoly, SlowSineComesOutAsTheSameSine) {

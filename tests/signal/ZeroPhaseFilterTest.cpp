@@ -10,6 +10,7 @@ using namespace handexo::signal;
 using handexo::signal::test::reference;
 using handexo::signal::test::relativeError;
 
+// The issue asks for 1e-9 relative; the implementation reaches ~1e-12 (measured 1e-12 worst, lp8).
 TEST(ZeroPhaseFilter, EqualsScipyWithBothPaddings) {
     const handexo::Table t = reference("filtfilt.csv");
     const std::vector<double>& x = t.column("x");
@@ -21,10 +22,11 @@ TEST(ZeroPhaseFilter, EqualsScipyWithBothPaddings) {
         {"lp8", butter(8, {0.2}, FilterType::LowPass)}};
     for (const auto& [name, f] : cases) {
         EXPECT_LT(relativeError(filtfilt(f, x, matlabPadLength(f)), t.column(name + "_matlab")),
-                  1e-9)
+                  1e-11)
             << name;
-        EXPECT_LT(relativeError(filtfilt(f, x), t.column(name + "_matlab")), 1e-9) << name;
-        EXPECT_LT(relativeError(filtfilt(f, x, scipyPadLength(f)), t.column(name + "_scipy")), 1e-9)
+        EXPECT_LT(relativeError(filtfilt(f, x), t.column(name + "_matlab")), 1e-11) << name;
+        EXPECT_LT(relativeError(filtfilt(f, x, scipyPadLength(f)), t.column(name + "_scipy")),
+                  1e-11)
             << name;
     }
 }
