@@ -6,6 +6,7 @@
 
 #include "Commands.h"
 #include "handexo/core/Registry.h"
+#include "handexo/signal/SessionSettings.h"
 
 namespace handexo::cli {
 
@@ -66,7 +67,9 @@ void addSchemaCommand(CLI::App& app) {
     cmd->add_option("TYPE", *type, "one component type (default: all)");
     cmd->add_flag("--json", *json, "print as JSON");
     cmd->callback([type, json] {
-        const Registry& r = registry();
+        // the model types and the session file's (Session, Processing)
+        Registry r = registry();
+        signal::registerSessionTypes(r);
         std::vector<std::string> tags = r.tags();
         if (!type->empty()) {
             if (!r.find(*type)) {
