@@ -110,6 +110,14 @@ TEST(SessionCommands, BadInputExitsWithTwoAndWritesNothing) {
     EXPECT_FALSE(fs::exists(out));
 }
 
+TEST(SessionCommands, SchemaDocumentsTheSessionFile) {
+    const CommandResult r = handexo("schema Processing");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("position_cutoff"), std::string::npos);
+    EXPECT_NE(r.out.find("default 8"), std::string::npos);
+    EXPECT_NE(handexo("schema Session").out.find("extension_at"), std::string::npos);
+}
+
 TEST(SessionCommands, SynthesizeFromARunThenProcessAndCompare) {
     const fs::path dir = scratch();
     // sample the shipped simulation again, as .mat with radians, another seed
