@@ -19,7 +19,7 @@ void checkFinite(const Recording& r, const std::vector<double>& x, const std::st
 
 void checkTime(const Recording& r, const std::vector<double>& t, const std::string& column,
                double nominalRate, double tolerance, const std::string& rateAttribute,
-               std::size_t minSamples) {
+               const std::string& toleranceAttribute, std::size_t minSamples) {
     checkFinite(r, t, column);
     for (std::size_t i = 1; i < t.size(); ++i)
         if (!(t[i] > t[i - 1]))
@@ -36,7 +36,7 @@ void checkTime(const Recording& r, const std::vector<double>& t, const std::stri
         throw InputError(SourceLocation{r.file, 0}, "", "",
                          "samples at " + num(rate) + " Hz on average; expected " +
                              num(nominalRate) + " Hz within " + num(100 * tolerance) +
-                             " % (Session " + rateAttribute + ", rate_tolerance)");
+                             " % (Session " + rateAttribute + ", " + toleranceAttribute + ")");
 }
 
 std::vector<std::pair<std::string, std::string>> emgChannelColumns(const std::string& list) {
@@ -68,7 +68,8 @@ DeviceData readDeviceData(const SessionSettings& settings) {
     for (int k = 0; k < 3; ++k)
         d.force[k] = r.require(*forceColumns[k], std::string("force ") + axes[k] +
                                                      " (Session force_" + axes[k] + "_column)");
-    checkTime(r, d.time, s.time_column, s.device_rate, s.rate_tolerance, "device_rate");
+    checkTime(r, d.time, s.time_column, s.device_rate, s.rate_tolerance, "device_rate",
+              "rate_tolerance");
     checkFinite(r, d.position, s.position_column);
     for (int k = 0; k < 3; ++k) checkFinite(r, d.force[k], *forceColumns[k]);
     double toRad = 1.0;
@@ -96,7 +97,8 @@ EmgData readEmgData(const SessionSettings& settings) {
         e.channels.push_back(channel);
         e.values.push_back(r.require(column, "EMG channel " + channel + " (Session emg_channels)"));
     }
-    checkTime(r, e.time, s.emg_time_column, s.emg_rate, s.rate_tolerance, "emg_rate");
+    checkTime(r, e.time, s.emg_time_column, s.emg_rate, s.emg_rate_tolerance, "emg_rate",
+              "emg_rate_tolerance");
     for (std::size_t c = 0; c < pairs.size(); ++c) checkFinite(r, e.values[c], pairs[c].second);
     return e;
 }

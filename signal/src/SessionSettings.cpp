@@ -38,7 +38,10 @@ std::shared_ptr<const AttributeTable> sessionAttributes() {
         .doc("nominal sample rate of the EMG file");
     t->real("rate_tolerance", &S::rate_tolerance)
         .bounds(Bounds::closed(0, 1))
-        .doc("accepted relative deviation of a file's mean sample rate from the nominal one");
+        .doc("accepted relative deviation of the device file's mean rate from device_rate");
+    t->real("emg_rate_tolerance", &S::emg_rate_tolerance)
+        .bounds(Bounds::closed(0, 1))
+        .doc("accepted relative deviation of the EMG file's mean rate from emg_rate");
     t->text("extension_at", &S::extension_at)
         .choices({"min", "max"})
         .doc("full extension is the minimum or the maximum of the motor position");
@@ -198,16 +201,17 @@ SessionSettings sessionSettings(const ModelSpec& spec) {
         s.baseDir = std::filesystem::path(spec.sourceFile).parent_path().string();
     const ProcessingSpec& p = s.processing;
     Diagnostics d;
-    auto nyquist = [&](double cutoff, double rate, const std::string& what) {
+    auto nyquist = [&](double cutoff, double rate, const std::string& what,
+                       const std::string& rateName) {
         if (cutoff >= rate / 2)
             d.error(p.where, ProcessingSpec::kTypeName, p.name,
-                    what + " (" + detail::num(cutoff) + " Hz) must be below half the rate (" +
-                        detail::num(rate / 2) + " Hz)");
+                    what + " (" + detail::num(cutoff) + " Hz) must be below half the " + rateName +
+                        " (" + detail::num(rate / 2) + " Hz)");
     };
-    nyquist(p.position_cutoff, p.rate, "position_cutoff");
-    nyquist(p.force_cutoff, p.rate, "force_cutoff");
-    nyquist(p.emg_lowpass, s.session.emg_rate, "emg_lowpass");
-    nyquist(p.emg_highpass, s.session.emg_rate, "emg_highpass");
+    nyquist(p.position_cutoff, p.rate, "position_cutoff", "rate");
+    nyquist(p.force_cutoff, p.rate, "force_cutoff", "rate");
+    nyquist(p.emg_lowpass, s.session.emg_rate, "emg_lowpass", "Session emg_rate");
+    nyquist(p.emg_highpass, s.session.emg_rate, "emg_highpass", "Session emg_rate");
     if (p.emg_highpass >= p.emg_lowpass)
         d.error(p.where, ProcessingSpec::kTypeName, p.name,
                 "emg_highpass must be below emg_lowpass");

@@ -65,6 +65,12 @@ TEST(SessionData, EmgChannelsByNameOrMapping) {
     EXPECT_EQ(mapped.values[1][3], -3);
     s.session.emg = "";
     EXPECT_TRUE(readEmgData(s).empty());
+    // the EMG clock is held to 1 %
+    s.session.emg = p;
+    s.session.emg_rate = 2050;
+    EXPECT_EQ(test::inputErrorOf([&] { readEmgData(s); }),
+              p + ": error: samples at 2000 Hz on average; expected 2050 Hz within 1 % (Session "
+                  "emg_rate, emg_rate_tolerance)");
 }
 
 TEST(SessionData, BadFilesSayWhereAndWhatWasExpected) {

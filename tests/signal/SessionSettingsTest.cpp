@@ -84,6 +84,11 @@ TEST(SessionSettings, ErrorsNameFileAndLine) {
               nyquist +
                   ":2: error: Processing 'processing': force_cutoff (200 Hz) must be below half "
                   "the rate (175 Hz)");
+    ModelSpec slowEmg = defaultSessionSpec();
+    setAttribute(sessionRegistry(), *slowEmg.upd("session"), "emg_rate", "900");
+    EXPECT_EQ(test::inputErrorOf([&] { sessionSettings(slowEmg); }),
+              "error: Processing 'processing': emg_lowpass (500 Hz) must be below half the Session "
+              "emg_rate (450 Hz)");
     const std::string twice =
         writeFile("s4/session.xml", test::modelXml("<Session name=\"a\"/>\n<Session name=\"b\"/>"));
     EXPECT_NE(test::inputErrorOf([&] { readSessionSpec(twice); }).find(":3: error: Session 'b'"),

@@ -37,10 +37,10 @@ EmgData readEmgData(const SessionSettings& settings);
 /// InputError at the first non-finite value of `x` (column `column` of `r`).
 void checkFinite(const Recording& r, const std::vector<double>& x, const std::string& column);
 /// InputError unless t strictly increases, has at least `minSamples` samples, and its mean rate
-/// is within `tolerance` (relative) of `nominalRate` Hz (`rateAttribute` names the setting).
+/// is within `tolerance` (relative) of `nominalRate` Hz (the two attributes name the settings).
 void checkTime(const Recording& r, const std::vector<double>& t, const std::string& column,
                double nominalRate, double tolerance, const std::string& rateAttribute,
-               std::size_t minSamples = 16);
+               const std::string& toleranceAttribute, std::size_t minSamples = 16);
 
 /// "NAME" or "NAME=COLUMN" entries of Session emg_channels as (channel, column) pairs.
 std::vector<std::pair<std::string, std::string>> emgChannelColumns(const std::string& list);

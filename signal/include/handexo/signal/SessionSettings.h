@@ -40,6 +40,7 @@ struct SessionSpec : SpecOf<SessionSpec> {
     double device_rate = 155;          ///< Hz, nominal rate of the device loop
     double emg_rate = 2000;            ///< Hz
     double rate_tolerance = 0.2;       ///< accepted relative deviation of a file's mean rate
+    double emg_rate_tolerance = 0.01;  ///< the same for the EMG file (a hardware clock)
     std::string extension_at = "min";  ///< min | max: full extension is this motor position extreme
 };
 
