@@ -98,6 +98,21 @@ TEST(SessionPipeline, PositionIsInterpolatedThenLowPassed) {
         EXPECT_NEAR(y[k], 0.2 * std::sin(M_PI * grid[k]), 1e-3) << k;
 }
 
+TEST(SessionPipeline, PaddingChoosesMatlabsOrScipysEdge) {
+    DeviceData d;
+    for (int i = 0; i < 300; ++i) {
+        d.time.push_back(i / 155.0);
+        d.position.push_back(0.1 * i / 300.0 + 0.05 * std::sin(0.3 * i));
+    }
+    ProcessingSpec p;
+    const auto grid = uniformGrid(d.time.front(), d.time.back(), p.rate);
+    const auto uniform = interpolateLinear(d.time, d.position, grid);
+    const TransferFunction lp = butterHz(4, {8}, 350, FilterType::LowPass);
+    EXPECT_EQ(processPosition(d, grid, p), filtfilt(lp, uniform, 12));  // 3 * order
+    p.padding = "scipy";
+    EXPECT_EQ(processPosition(d, grid, p), filtfilt(lp, uniform, 15));  // 3 * (order + 1)
+}
+
 TEST(SessionPipeline, ForceBiasIsTheMeanOfTheFirstSamples) {
     DeviceData d;
     d.file = "dev.csv";
