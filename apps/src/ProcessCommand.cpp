@@ -25,9 +25,9 @@ const std::map<std::string, std::string>& columnRoles() {
 
 void set(ModelSpec& spec, const std::string& element, const std::string& attribute,
          const std::string& value) {
-    ComponentSpec* target = spec.upd(element);
+    ComponentSpec* target = signal::findSessionElement(spec, element);
     if (!target) {
-        const std::string guess = closestName(element, spec.names());
+        const std::string guess = closestName(element, {"session", "processing"});
         throw InputError("--set: no session element '" + element + "' (session, processing)" +
                          (guess.empty() ? "" : "; did you mean '" + guess + "'?"));
     }

@@ -1,5 +1,6 @@
 #include "handexo/signal/SessionSettings.h"
 
+#include <cctype>
 #include <filesystem>
 
 #include "Format.h"
@@ -179,16 +180,23 @@ ModelSpec readSessionSpec(const std::string& path) {
             continue;
         }
         seen[k] = true;
-        // keep the defaults' names ("session", "processing") for --set edits
-        auto copy = c.clone();
-        copy->name = out.at(k).name;
         if (k == 0)
-            static_cast<SessionSpec&>(out.upd(0)) = static_cast<const SessionSpec&>(*copy);
+            static_cast<SessionSpec&>(out.upd(0)) = static_cast<const SessionSpec&>(c);
         else
-            static_cast<ProcessingSpec&>(out.upd(1)) = static_cast<const ProcessingSpec&>(*copy);
+            static_cast<ProcessingSpec&>(out.upd(1)) = static_cast<const ProcessingSpec&>(c);
     }
     diagnostics.throwIfErrors();
     return out;
+}
+
+ComponentSpec* findSessionElement(ModelSpec& spec, const std::string& key) {
+    for (std::size_t i = 0; i < spec.size(); ++i) {
+        ComponentSpec& c = spec.upd(i);
+        std::string type = c.typeName();
+        for (auto& ch : type) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+        if (key == type || key == c.name) return &c;
+    }
+    return nullptr;
 }
 
 SessionSettings sessionSettings(const ModelSpec& spec) {

@@ -56,9 +56,11 @@ TEST(SessionSettings, ReadsAFileAndResolvesItsFiles) {
     EXPECT_EQ(s.resolve(s.session.device),
               (std::filesystem::path(path).parent_path() / "d.csv").string());
     EXPECT_EQ(s.resolve(s.session.emg), "/abs/e.mat");
-    // elements keep the names --set uses
-    EXPECT_NE(spec.find("session"), nullptr);
-    EXPECT_NE(spec.find("processing"), nullptr);
+    // --set finds the elements by type whatever their names, or by name
+    ModelSpec edited = spec;
+    EXPECT_EQ(findSessionElement(edited, "session")->name, "s");
+    EXPECT_EQ(findSessionElement(edited, "processing"), findSessionElement(edited, "p"));
+    EXPECT_EQ(findSessionElement(edited, "study"), nullptr);
 }
 
 TEST(SessionSettings, ErrorsNameFileAndLine) {
@@ -82,10 +84,10 @@ TEST(SessionSettings, ErrorsNameFileAndLine) {
         "s3/session.xml", test::modelXml("<Processing name=\"p\" force_cutoff=\"200\"/>"));
     EXPECT_EQ(test::inputErrorOf([&] { sessionSettings(readSessionSpec(nyquist)); }),
               nyquist +
-                  ":2: error: Processing 'processing': force_cutoff (200 Hz) must be below half "
+                  ":2: error: Processing 'p': force_cutoff (200 Hz) must be below half "
                   "the rate (175 Hz)");
     ModelSpec slowEmg = defaultSessionSpec();
-    setAttribute(sessionRegistry(), *slowEmg.upd("session"), "emg_rate", "900");
+    setAttribute(sessionRegistry(), *findSessionElement(slowEmg, "session"), "emg_rate", "900");
     EXPECT_EQ(test::inputErrorOf([&] { sessionSettings(slowEmg); }),
               "error: Processing 'processing': emg_lowpass (500 Hz) must be below half the Session "
               "emg_rate (450 Hz)");
@@ -97,8 +99,9 @@ TEST(SessionSettings, ErrorsNameFileAndLine) {
 
 TEST(SessionSettings, SetEditsCheckTheirValues) {
     ModelSpec spec = defaultSessionSpec();
-    setAttribute(sessionRegistry(), *spec.upd("processing"), "rms_window", "40");
+    setAttribute(sessionRegistry(), *findSessionElement(spec, "processing"), "rms_window", "40");
     EXPECT_EQ(sessionSettings(spec).processing.rms_window, 40);
-    EXPECT_THROW(setAttribute(sessionRegistry(), *spec.upd("session"), "position_unit", "mm"),
+    EXPECT_THROW(setAttribute(sessionRegistry(), *findSessionElement(spec, "session"),
+                              "position_unit", "mm"),
                  InputError);
 }

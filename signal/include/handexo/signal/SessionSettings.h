@@ -85,8 +85,12 @@ struct SessionSettings {
 
 /// A ModelSpec holding a default Session and Processing (for edits when there is no file).
 ModelSpec defaultSessionSpec();
-/// Reads a session file (Session and Processing optional, nothing else allowed).
+/// Reads a session file (Session and Processing optional, nothing else allowed); a missing
+/// element is added with its defaults (named "session" or "processing").
 ModelSpec readSessionSpec(const std::string& path);
+/// The element `key` names, for --set edits: "session" or "processing" (whatever the element's
+/// own name), or the element's name. nullptr when none.
+ComponentSpec* findSessionElement(ModelSpec& spec, const std::string& key);
 /// Extracts the settings (adding defaults for a missing element). Throws InputError for an
 /// unknown element or invalid combination (e.g. a cutoff above Nyquist).
 SessionSettings sessionSettings(const ModelSpec& spec);
