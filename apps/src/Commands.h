@@ -17,5 +17,8 @@ void addRunCommand(CLI::App& app);
 void addSchemaCommand(CLI::App& app);
 void addSweepCommand(CLI::App& app);
 void addMergeCommand(CLI::App& app);
+void addProcessCommand(CLI::App& app);
+void addSynthSessionCommand(CLI::App& app);
+void addCompareCommand(CLI::App& app);
 
 }  // namespace handexo::cli
