@@ -311,6 +311,7 @@ StudyRun HybridStudy::run(const SimTK::State& initial,
     inputs.flexor = p.flexor;
     for (const auto* m : p.muscles) inputs.muscles.push_back(m->name());
     inputs.failures = failures;
+    inputs.drivenSpeedColumn = p.driven + "_speed";
     inputs.oscillationWindow = settings.oscillation_window;
     inputs.oscillationThreshold = settings.oscillation_threshold;
     inputs.wallTime =

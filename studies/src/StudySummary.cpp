@@ -42,6 +42,19 @@ nlohmann::json summarizeRun(const Table& table, const StudySummaryInputs& in) {
     }
     s["peak_ring_force_z_flexion"] = flexion;
     s["peak_ring_force_z_extension"] = extension;
+    // by phase of the motion: closing while the driven joint flexes, opening while it extends
+    if (!in.drivenSpeedColumn.empty() && table.find(in.drivenSpeedColumn) >= 0) {
+        const auto& speed = table.column(in.drivenSpeedColumn);
+        const auto& fz = table.column("ring_force_z");
+        double closing = 0, opening = 0;
+        for (std::size_t r = 0; r < fz.size(); ++r) {
+            if (!std::isfinite(fz[r])) continue;
+            double& peak = speed[r] >= 0 ? closing : opening;
+            peak = std::max(peak, std::abs(fz[r]));
+        }
+        s["peak_ring_force_z_closing"] = closing;
+        s["peak_ring_force_z_opening"] = opening;
+    }
     s["peak_motor_angle_deg"] = peakAbs("motor_angle") * 180 / M_PI;
     s["peak_motor_torque"] = peakAbs("motor_torque");
     // time means of the group means (columns looked up once)

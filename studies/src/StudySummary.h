@@ -16,6 +16,9 @@ struct StudySummaryInputs {
     double oscillationWindow = 0.15;   // s
     double oscillationThreshold = 0.1;
     double wallTime = 0;  // s
+    /// the driven coordinate's speed column: the closing (>= 0) and opening (< 0) phases of the
+    /// motion get their own peak ring force ("" for none)
+    std::string drivenSpeedColumn;
 };
 
 /// High-frequency content of a signal: the RMS of its difference from a centred moving average

@@ -51,3 +51,21 @@ TEST(SummarizeRun, PeaksMeansAndGroups) {
     EXPECT_EQ(s["load_sharing_failures"], 2);
     EXPECT_EQ(s["oscillating"], false);
 }
+
+TEST(SummarizeRun, PeaksByPhaseOfTheMotion) {
+    // closing (speed >= 0) for t < 0.5, opening after; the force peaks at 3 closing, 1 opening
+    Table table({"time", "q_speed", "ring_force_z", "motor_angle", "motor_torque"});
+    for (int i = 0; i <= 100; ++i) {
+        const double t = i * 0.01;
+        const double f = t < 0.5 ? 3 * std::sin(2 * M_PI * t) : -std::sin(2 * M_PI * t);
+        table.appendRow({t, std::cos(M_PI * t), f, 0, 0});
+    }
+    StudySummaryInputs in;
+    in.drivenSpeedColumn = "q_speed";
+    const auto s = summarizeRun(table, in);
+    EXPECT_NEAR(s["peak_ring_force_z_closing"].get<double>(), 3.0, 1e-12);
+    EXPECT_NEAR(s["peak_ring_force_z_opening"].get<double>(), 1.0, 1e-12);
+    EXPECT_NEAR(s["peak_ring_force_z"].get<double>(), 3.0, 1e-12);
+    in.drivenSpeedColumn.clear();
+    EXPECT_FALSE(summarizeRun(table, in).contains("peak_ring_force_z_closing"));
+}
