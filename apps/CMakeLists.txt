@@ -1,5 +1,6 @@
 find_package(CLI11 REQUIRED)
-add_executable(handexo src/main.cpp src/CompareCommand.cpp src/ProcessCommand.cpp
+add_executable(handexo src/main.cpp src/CompareCommand.cpp src/PaperCommand.cpp src/PaperFigures.cpp
+    src/ProcessCommand.cpp
     src/Progress.cpp src/Registry.cpp src/RunCommand.cpp src/SchemaCommand.cpp
     src/SessionPaths.cpp src/SweepCommand.cpp src/SynthSessionCommand.cpp src/ValidateCommand.cpp)
 target_link_libraries(handexo PRIVATE handexo::studies handexo::signal CLI11::CLI11)

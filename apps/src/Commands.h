@@ -17,6 +17,7 @@ void addRunCommand(CLI::App& app);
 void addSchemaCommand(CLI::App& app);
 void addSweepCommand(CLI::App& app);
 void addMergeCommand(CLI::App& app);
+void addPaperCommand(CLI::App& app);
 void addProcessCommand(CLI::App& app);
 void addSynthSessionCommand(CLI::App& app);
 void addCompareCommand(CLI::App& app);

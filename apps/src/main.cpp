@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
     handexo::cli::addRunCommand(app);
     handexo::cli::addSweepCommand(app);
     handexo::cli::addMergeCommand(app);
+    handexo::cli::addPaperCommand(app);
     handexo::cli::addProcessCommand(app);
     handexo::cli::addSynthSessionCommand(app);
     handexo::cli::addCompareCommand(app);

@@ -1,0 +1,55 @@
+#pragma once
+/// \file
+/// The paper's section 3.2 from a finished paper sweep (models/studies/paper.xml): the table of
+/// cases and the comparison of each number the paper states with ours.
+///
+/// Peak ring force is reported two ways: over the whole closing-opening cycle (the run summary's
+/// `peak_ring_force_z`, the paper's "maximum interaction force" of Figs. 8-9) and over the closing
+/// phase alone (`peak_ring_force_z_closing`), where the finger pushes the ring. Oscillation is the
+/// run summary's flag (StudySettings: oscillation_index above oscillation_threshold).
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "handexo/studies/SweepPlan.h"
+
+namespace handexo {
+
+/// One case of the paper sweep, as its folder holds it.
+struct PaperCase {
+    std::string id;
+    std::string mode;  ///< passive | admittance
+    double m = NAN, c = NAN, kp = NAN, kd = NAN;  ///< NaN for the passive case
+    nlohmann::json summary;
+    /// time mean of the motor torque while the MCP flexes, N*m (sign: + drives flexion)
+    double closingMeanTorque = NAN;
+};
+
+/// Reads every case of `plan` from sweep folder `dir`; throws InputError for a case that did
+/// not run (its message) or a folder that cannot be read.
+std::vector<PaperCase> readPaperCases(const SweepPlan& plan, const std::string& dir);
+
+/// Writes `path` (CSV): `case`, `mode`, `m`, `c`, `kp`, `kd`, then every key of the cases'
+/// summary.json (nested keys joined by '.', sorted).
+void writePaperSummary(const std::vector<PaperCase>& cases, const std::string& path);
+
+/// One statement of the paper beside ours.
+struct PaperClaim {
+    std::string quantity;  ///< what is compared
+    std::string paper;     ///< the paper's value or statement
+    std::string ours;      ///< ours
+    std::string difference;
+    bool agrees = false;
+    std::string note;
+};
+
+/// The comparison rows (cases found by their parameters: passive; m = 0.1 with kp 0.1, 1, 2;
+/// m = 0.01 with kp 0.1, 0.5, 1 and the largest kp above 1; m = 1 and 10 at kp = 1). Throws
+/// InputError naming a case the paper's comparison needs and `cases` lack.
+std::vector<PaperClaim> comparePaper(const std::vector<PaperCase>& cases);
+
+/// The rows as a Markdown document (a table and a line per disagreement).
+std::string paperComparisonMarkdown(const std::vector<PaperClaim>& claims);
+
+}  // namespace handexo
