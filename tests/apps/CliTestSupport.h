@@ -1,0 +1,76 @@
+#pragma once
+// Running the handexo command as a user does, for the CLI tests.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace handexo::test {
+
+struct CommandResult {
+    int code = -1;
+    std::string out, err;
+};
+
+/// A folder of the running test's own, emptied (ctest runs tests in parallel processes).
+inline std::filesystem::path testScratch(const std::string& suite) {
+    const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    const auto dir = std::filesystem::temp_directory_path() / suite / test;
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    return dir;
+}
+
+inline std::string readText(const std::filesystem::path& p) {
+    std::stringstream s;
+    s << std::ifstream(p).rdbuf();
+    return s.str();
+}
+
+/// Runs `handexo ARGS` with stdout and stderr captured in files of `dir`.
+inline CommandResult runHandexo(const std::string& args, const std::filesystem::path& dir) {
+    const std::string out = (dir / "stdout").string(), err = (dir / "stderr").string();
+    const std::string command = std::string(HANDEXO_EXE) + " " + args + " >" + out + " 2>" + err;
+    CommandResult r;
+    const int status = std::system(command.c_str());
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = readText(out);
+    r.err = readText(err);
+    return r;
+}
+
+inline std::string modelFile(const std::string& name) {
+    return std::string(HANDEXO_MODELS_DIR) + "/" + name;
+}
+
+/// A summary.csv without its columns of times (timing.*, wall_time_s), which vary run to run.
+inline std::string withoutTimes(const std::string& csv) {
+    std::stringstream in(csv);
+    std::vector<bool> keep;
+    std::string out;
+    for (std::string line; std::getline(in, line);) {
+        std::vector<std::string> fields(1);
+        bool quoted = false;
+        for (char c : line) {
+            if (c == '"') quoted = !quoted;
+            if (c == ',' && !quoted)
+                fields.emplace_back();
+            else
+                fields.back() += c;
+        }
+        if (keep.empty())
+            for (const auto& f : fields)
+                keep.push_back(f.rfind("timing.", 0) != 0 && f != "wall_time_s");
+        for (std::size_t i = 0; i < fields.size(); ++i)
+            if (i < keep.size() && keep[i]) out += fields[i] + ",";
+        out += "\n";
+    }
+    return out;
+}
+
+}  // namespace handexo::test

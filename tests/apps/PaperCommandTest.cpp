@@ -1,0 +1,32 @@
+// handexo paper: every output the issue names, from a shortened run of the paper's cases.
+
+#include <nlohmann/json.hpp>
+
+#include "CliTestSupport.h"
+
+using namespace handexo::test;
+namespace fs = std::filesystem;
+
+TEST(PaperCommand, WritesTheTableTheComparisonAndTheFigures) {
+    const fs::path dir = testScratch("handexo_paper_cli");
+    const CommandResult r = runHandexo(
+        "paper --out " + (dir / "out").string() + " --set study.duration=0.3 --quiet", dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const std::string table = readText(dir / "out/paper_summary.csv");
+    EXPECT_EQ(table.rfind("case,mode,m,c,kp,kd,", 0), 0u) << table.substr(0, 200);
+    EXPECT_NE(table.find("\npassive,passive,,,,,"), std::string::npos);
+    EXPECT_NE(table.find("\nm0.01_kp1,admittance,0.01,0.01,1,0,"), std::string::npos);
+    int rows = 0;
+    for (char c : table) rows += c == '\n';
+    EXPECT_EQ(rows, 11);  // header and ten cases
+    const std::string comparison = readText(dir / "out/paper_comparison.md");
+    for (const char* claim : {"| passive: peak ring force over the cycle (N) | slightly under 1.45",
+                              "m = 0.01, kp = 1: reduction from passive",
+                              "m = 0.1, kp = 2 oscillates", "m = 10: peak ring force above passive"})
+        EXPECT_NE(comparison.find(claim), std::string::npos) << claim;
+    for (const char* fig : {"fig7", "fig8", "fig9", "fig10", "fig11"})
+        for (const char* ext : {".gp", ".png", ".svg"}) {
+            const fs::path f = dir / "out/figures" / (std::string(fig) + ext);
+            EXPECT_TRUE(fs::exists(f) && fs::file_size(f) > 100) << f;
+        }
+}
