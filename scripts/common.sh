@@ -13,6 +13,8 @@ HANDEXO_PACKAGES=(
     libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
     gnuplot-nox libmatio-dev
 )
+# and what scripts/test needs beyond them: Open MPI for the MPI build of handexo sweep
+HANDEXO_TEST_PACKAGES=(libopenmpi-dev openmpi-bin)
 
 say() { printf '\033[1m==> %s\033[0m\n' "$*" >&2; }
 

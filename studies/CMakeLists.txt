@@ -11,6 +11,7 @@ handexo_add_library(NAME studies SIMBODY_PCH
         src/ParametricStudy.cpp
         src/PrescribedCoordinate.cpp
         src/RunFiles.cpp
+        src/StabilityMap.cpp
         src/StudyIntegrator.cpp
         src/StudySettings.cpp
         src/StudySummary.cpp

@@ -14,8 +14,76 @@
 #include "handexo/core/Diagnostics.h"
 #include "handexo/studies/PaperReport.h"
 #include "handexo/studies/ParametricStudy.h"
+#include "handexo/studies/StabilityMap.h"
 
 namespace handexo::cli {
+
+namespace {
+
+// the plan of sweep file `file`, with `settings` added to every case
+SweepPlan planWith(const std::string& file, const std::vector<std::string>& settings) {
+    SweepPlan plan = readSweepFile(file, registry());
+    for (const auto& text : settings) {
+        const SweepSetting s = parseSweepSetting(text, "--set");
+        for (auto& c : plan.cases) c.settings.push_back(s);
+        if (std::find(plan.parameters.begin(), plan.parameters.end(), s.parameter()) ==
+            plan.parameters.end())
+            plan.parameters.push_back(s.parameter());
+    }
+    return plan;
+}
+
+SweepReport runWithBar(const SweepPlan& plan, const std::string& dir, int jobs, bool quiet,
+                       const std::string& label) {
+    const ParametricStudy study(plan, registry());
+    SweepOptions options;
+    options.jobs = jobs;
+    ProgressBar bar(label, quiet);
+    options.progress = [&](const SweepProgress& p) {
+        bar.update(p.total ? double(p.done) / p.total : 1.0,
+                   std::to_string(p.done) + "/" + std::to_string(p.total) + " cases, " +
+                       std::to_string(p.failed) + " failed");
+    };
+    return study.run(dir, options);
+}
+
+}  // namespace
+
+template <class Options>
+void runStabilityMaps(const Options& o) {
+    const auto start = std::chrono::steady_clock::now();
+    const std::string out = o.out + "/stability";
+    std::string markdown =
+        "# Stability maps of the admittance controller\n\nPeak ring force (max |F_z|) and the "
+        "oscillation flag of each run over kp x m. A mass is *calm* when its run and the runs of "
+        "every larger mass at that kp do not oscillate.\n\n";
+    std::vector<std::pair<std::string, std::string>> boundaries;
+    std::string timings;
+    for (const auto& [file, title] : std::vector<std::pair<std::string, std::string>>{
+             {"stability_map", "continuous"},
+             {"stability_map_155hz", "155 Hz"},
+             {"stability_map_50hz", "50 Hz"}}) {
+        const SweepPlan plan = planWith(modelsDir() + "/studies/" + file + ".xml", o.settings);
+        const auto t0 = std::chrono::steady_clock::now();
+        runWithBar(plan, out + "/" + plan.name, o.jobs, o.quiet, title);
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const StabilityMap map = readStabilityMap(plan, out + "/" + plan.name);
+        writeStabilityMap(map, out);
+        markdown += stabilityMarkdown(map);
+        boundaries.emplace_back(plan.name, title);
+        timings += "- " + plan.name + ": " + std::to_string(plan.cases.size()) + " runs, " +
+                   std::to_string(seconds) + " s\n";
+    }
+    markdown += "## Wall time of this run\n\n" + timings;
+    writeFileAtomically(out + "/stability_map.md", markdown);
+    for (const auto& p : drawStabilityMap(out, "stability_map", boundaries))
+        std::cerr << "handexo paper: " << p << '\n';
+    if (!o.quiet)
+        std::cerr << "\nstability maps in "
+                  << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()
+                  << " s: " << out << "/stability_map.md, stability_map.png\n";
+}
 
 void addPaperCommand(CLI::App& app) {
     auto* cmd = app.add_subcommand(
@@ -24,7 +92,7 @@ void addPaperCommand(CLI::App& app) {
         std::string out, sweep;
         std::vector<std::string> settings;
         int jobs = 0;
-        bool quiet = false;
+        bool quiet = false, stabilityMap = false;
     };
     auto o = std::make_shared<Options>();
     cmd->add_option("--out", o->out,
@@ -35,27 +103,16 @@ void addPaperCommand(CLI::App& app) {
                     "change an attribute in every case: COMPONENT.ATTRIBUTE=VALUE");
     cmd->add_option("--sweep", o->sweep, "the paper sweep file (default: models/studies/paper.xml)");
     cmd->add_flag("--quiet", o->quiet, "no progress bar");
+    cmd->add_flag("--stability-map", o->stabilityMap,
+                  "instead: kp x m maps of peak force and oscillation, continuous and at 155 and "
+                  "50 Hz (models/studies/stability_map*.xml), into DIR/stability");
     cmd->callback([o] {
+        if (o->stabilityMap) return runStabilityMaps(*o);
         const auto start = std::chrono::steady_clock::now();
         const std::string file =
             o->sweep.empty() ? modelsDir() + "/studies/paper.xml" : o->sweep;
-        SweepPlan plan = readSweepFile(file, registry());
-        for (const auto& text : o->settings) {
-            const SweepSetting s = parseSweepSetting(text, "--set");
-            for (auto& c : plan.cases) c.settings.push_back(s);
-            if (std::find(plan.parameters.begin(), plan.parameters.end(), s.parameter()) ==
-                plan.parameters.end())
-                plan.parameters.push_back(s.parameter());
-        }
-        const ParametricStudy study(plan, registry());
-        SweepOptions options;
-        options.jobs = o->jobs;
-        ProgressBar bar("paper", o->quiet);
-        options.progress = [&](const SweepProgress& p) {
-            bar.update(p.total ? double(p.done) / p.total : 1.0,
-                       std::to_string(p.done) + "/" + std::to_string(p.total) + " cases");
-        };
-        const SweepReport report = study.run(o->out, options);
+        const SweepPlan plan = planWith(file, o->settings);
+        const SweepReport report = runWithBar(plan, o->out, o->jobs, o->quiet, "paper");
         if (report.progress.failed > 0)
             throw InputError(std::to_string(report.progress.failed) +
                              " paper case(s) failed; see " + o->out + "/summary.csv");

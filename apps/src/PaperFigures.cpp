@@ -95,6 +95,52 @@ std::string activationFigure(const std::string& name) {
 
 }  // namespace
 
+// runs gnuplot on DIR/NAME.gp; a problem for the list, or ""
+static std::string runGnuplot(const std::string& dir, const std::string& name) {
+    const std::string command = "cd '" + dir + "' && gnuplot '" + name + ".gp' 2>'" + name +
+                                ".gnuplot.log' >/dev/null";
+    if (std::system(command.c_str()) != 0)
+        return name + ": gnuplot failed or is missing (see " + dir + "/" + name + ".gnuplot.log)";
+    std::filesystem::remove(dir + "/" + name + ".gnuplot.log");
+    return "";
+}
+
+std::vector<std::string> drawStabilityMap(
+    const std::string& dir, const std::string& map,
+    const std::vector<std::pair<std::string, std::string>>& boundaries) {
+    std::ostringstream body;
+    body << "set title 'Peak ring force z (N), admittance control, c = 0.01, kd = 0; x: "
+            "oscillating (" << map << ")'\n"
+         << "set xlabel 'kp (N m/rad)'\nset ylabel 'virtual mass m (kg)'\n"
+         << "set xtics ('0.1' -1, '0.3' log10(0.3), '1' 0, '3' log10(3), '10' 1)\n"
+         << "set ytics ('0.0003' log10(0.0003), '0.001' -3, '0.01' -2, '0.1' -1, '1' 0, '10' 1)\n"
+         << "set cbrange [0:3]\nset cblabel 'peak ring force z (N), capped at 3'\n"
+         << "set palette defined (0 '#2166ac', 1 '#f7f7f7', 2 '#b2182b')\nset key outside "
+            "right bottom font ',9'\nset xrange [-1.1:1.1]\nset yrange [log10(0.0003)-0.2:1.2]\n"
+         << "plot '" << map << "_map.csv' using 'log10_kp':'log10_m':(column('peak_ring_force_z') "
+            "> 3 ? 3 : column('peak_ring_force_z')) with image notitle, \\\n"
+         << "     '' using 'log10_kp':(column('oscillating') > 0 ? column('log10_m') : NaN) with "
+            "points pt 2 ps 1.2 lc rgb 'black' title 'oscillating'";
+    const char* colours[] = {"#000000", "#1b7837", "#762a83"};
+    for (std::size_t i = 0; i < boundaries.size(); ++i)
+        body << ", \\\n     '" << boundaries[i].first
+             << "_boundary.csv' using 'log10_kp':'log10_smallest_calm_m' with linespoints lw 2 "
+                "pt 7 lc rgb '"
+             << colours[i % 3] << "' title 'smallest calm m, " << boundaries[i].second << "'";
+    body << "\n";
+    const std::string name = "stability_map";
+    const std::string script =
+        "# the stability map; drawn by handexo paper --stability-map from the CSV files here\n"
+        "set datafile separator ','\nset datafile columnheaders\n"
+        "set terminal pngcairo size 1000,650 font 'sans,10' noenhanced\nset output '" +
+        name + ".png'\n" + body.str() + "set terminal svg size 1000,650 font 'sans,10' "
+        "noenhanced\nset output '" + name + ".svg'\n" + body.str() + "unset output\n";
+    writeFileAtomically(dir + "/" + name + ".gp", script);
+    std::vector<std::string> problems;
+    if (auto p = runGnuplot(dir, name); !p.empty()) problems.push_back(p);
+    return problems;
+}
+
 std::vector<std::string> drawPaperFigures(const std::string& dir) {
     namespace fs = std::filesystem;
     const std::string figures = dir + "/figures";
@@ -141,13 +187,7 @@ std::vector<std::string> drawPaperFigures(const std::string& dir) {
     std::vector<std::string> problems;
     for (const auto& [name, script] : scripts) {
         writeFileAtomically(figures + "/" + name + ".gp", script);
-        const std::string command = "cd '" + figures + "' && gnuplot '" + name + ".gp' 2>'" +
-                                    name + ".gnuplot.log' >/dev/null";
-        if (std::system(command.c_str()) != 0)
-            problems.push_back(name + ": gnuplot failed or is missing (see " + figures + "/" +
-                               name + ".gnuplot.log)");
-        else
-            fs::remove(figures + "/" + name + ".gnuplot.log");
+        if (auto p = runGnuplot(figures, name); !p.empty()) problems.push_back(p);
     }
     return problems;
 }

@@ -143,15 +143,17 @@ std::vector<PaperClaim> comparePaper(const std::vector<PaperCase>& cases) {
              {"peak_ring_force_z", "over the cycle"}, {"peak_ring_force_z_closing", "closing"}}) {
         const PaperCase* best = nullptr;
         for (const auto& c : cases)
-            if (c.mode == "admittance" && (!best || get(c, key) < get(*best, key))) best = &c;
+            if (c.mode == "admittance" && !oscillates(c) && (!best || get(c, key) < get(*best, key)))
+                best = &c;
         const PaperCase& paperBest = f.at(0.01, 1);
         const double ours = get(paperBest, key), base = get(passive, key);
         const double reduction = 100 * (1 - ours / base);
         rows.push_back({"m = 0.01, kp = 1: peak ring force, " + what + " (N)", "0.52 (the smallest)",
                         fmt("%.3f", ours), fmt("%+.3f", ours - 0.52),
                         std::abs(ours - 0.52) < 0.1 && best == &paperBest,
-                        "smallest of ours: " + best->id + " at " + fmt("%.3f", get(*best, key)) +
-                            " N"});
+                        best ? "smallest of our calm cases: " + best->id + " at " +
+                                   fmt("%.3f", get(*best, key)) + " N"
+                             : "every admittance case oscillates"});
         rows.push_back({"m = 0.01, kp = 1: reduction from passive, " + what, "more than 64 %",
                         fmt("%.1f %%", reduction), fmt("%+.1f points", reduction - 64),
                         reduction > 64, "1 - peak / passive peak (" + fmt("%.3f", base) + " N)"});

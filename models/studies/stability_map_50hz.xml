@@ -1,0 +1,12 @@
+<?xml version="1.0"?>
+<!-- Beyond the paper: where the admittance controller oscillates, over kp x m on a log grid
+     (7 x 7), with a slow loop, sampled at 50 Hz; c = 0.01, kd = 0 as in the paper.
+     `handexo paper --stability-map --out DIR` runs it with its companions and draws the map;
+     as a plain sweep:  handexo sweep models/studies/stability_map_50hz.xml --out DIR -->
+<handexo version="1">
+  <Sweep name="stability_map_50hz" study="paper_admittance.xml">
+    <Set parameter="controller.sample_rate" value="50"/>
+    <Axis parameter="controller.kp" from="0.1" to="10" count="7" scale="log"/>
+    <Axis parameter="controller.m" from="0.0003" to="10" count="7" scale="log"/>
+  </Sweep>
+</handexo>
