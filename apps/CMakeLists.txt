@@ -10,7 +10,7 @@ target_compile_definitions(handexo PRIVATE HANDEXO_VERSION="${PROJECT_VERSION}"
 target_compile_options(handexo PRIVATE ${HANDEXO_WARNINGS})
 if(HANDEXO_WITH_MPI)
     find_package(MPI REQUIRED COMPONENTS CXX)
-    target_link_libraries(handexo PRIVATE MPI::MPI_CXX)
+    target_link_libraries(handexo PRIVATE MPI::MPI_CXX ${CMAKE_DL_LIBS})
     target_compile_definitions(handexo PRIVATE HANDEXO_WITH_MPI)
 endif()
 install(TARGETS handexo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -16,6 +16,7 @@
 #include "handexo/studies/SweepSummary.h"
 
 #ifdef HANDEXO_WITH_MPI
+#include <dlfcn.h>
 #include <mpi.h>
 #endif
 
@@ -43,25 +44,56 @@ std::pair<int, int> parseShard(const std::string& text) {
 // the ranks of an MPI run (1 of 1 without MPI or without mpirun)
 struct Ranks {
     int rank = 0, size = 1;
+#ifdef HANDEXO_WITH_MPI
+    // Ipopt's sequential MUMPS brings libmpiseq, whose stubs MPI_Init, MPI_Comm_rank and
+    // MPI_Finalize shadow Open MPI's for the whole process (and must, for MUMPS). So these calls
+    // go to Open MPI's own functions, looked up in the library that holds MPI_Comm_size (which
+    // the stubs lack).
+    using IntFn = int (*)(int*);
+    int (*init)(int*, char***) = nullptr;
+    int (*commRank)(MPI_Comm, int*) = nullptr;
+    int (*commSize)(MPI_Comm, int*) = nullptr;
+    int (*barrierFn)(MPI_Comm) = nullptr;
+    int (*finalize)() = nullptr;
+    IntFn initialized = nullptr, finalized = nullptr;
+
+    template <class F>
+    static void find(void* library, const char* name, F& f) {
+        f = reinterpret_cast<F>(dlsym(library, name));
+        if (!f) throw std::runtime_error(std::string("Open MPI has no ") + name);
+    }
+#endif
     Ranks() {
 #ifdef HANDEXO_WITH_MPI
-        int initialized = 0;
-        MPI_Initialized(&initialized);
-        if (!initialized) MPI_Init(nullptr, nullptr);
-        MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-        MPI_Comm_size(MPI_COMM_WORLD, &size);
+        Dl_info info{};
+        if (!dladdr(reinterpret_cast<void*>(&MPI_Comm_size), &info) || !info.dli_fname)
+            throw std::runtime_error("cannot locate the MPI library");
+        void* library = dlopen(info.dli_fname, RTLD_NOW | RTLD_NOLOAD);
+        if (!library) throw std::runtime_error(std::string("cannot open ") + info.dli_fname);
+        find(library, "MPI_Init", init);
+        find(library, "MPI_Comm_rank", commRank);
+        find(library, "MPI_Comm_size", commSize);
+        find(library, "MPI_Barrier", barrierFn);
+        find(library, "MPI_Finalize", finalize);
+        find(library, "MPI_Initialized", initialized);
+        find(library, "MPI_Finalized", finalized);
+        int started = 0;
+        initialized(&started);
+        if (!started) init(nullptr, nullptr);
+        commRank(MPI_COMM_WORLD, &rank);
+        commSize(MPI_COMM_WORLD, &size);
 #endif
     }
     ~Ranks() {
 #ifdef HANDEXO_WITH_MPI
-        int finalized = 0;
-        MPI_Finalized(&finalized);
-        if (!finalized) MPI_Finalize();
+        int done = 0;
+        finalized(&done);
+        if (!done) finalize();
 #endif
     }
     void barrier() const {
 #ifdef HANDEXO_WITH_MPI
-        MPI_Barrier(MPI_COMM_WORLD);
+        barrierFn(MPI_COMM_WORLD);
 #endif
     }
 };
