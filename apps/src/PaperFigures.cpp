@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
+#include <thread>
 
 #include "handexo/core/AtomicFile.h"
 
@@ -44,7 +45,7 @@ std::string plots(const std::vector<Panel>& panels, int columns, const std::stri
         for (std::size_t i = 0; i < p.series.size(); ++i) {
             const Series& s = p.series[i];
             out << (i ? ", \\\n     " : "") << quoted("../cases/" + s.caseId + "/timeseries.csv")
-                << " using 'time':(column(" << quoted(s.column) << ")*" << s.scale
+                << " every 3 using 'time':(column(" << quoted(s.column) << ")*" << s.scale
                 << ") with lines lw 2 dt " << s.dash << " lc rgb " << quoted(s.colour)
                 << " title " << quoted(s.title);
         }
@@ -185,10 +186,16 @@ std::vector<std::string> drawPaperFigures(const std::string& dir) {
                     2)},
         {"fig11", activationFigure("fig11")}};
     std::vector<std::string> problems;
-    for (const auto& [name, script] : scripts) {
-        writeFileAtomically(figures + "/" + name + ".gp", script);
-        if (auto p = runGnuplot(figures, name); !p.empty()) problems.push_back(p);
+    // gnuplot runs are independent processes: side by side
+    std::vector<std::string> results(scripts.size());
+    std::vector<std::thread> runs;
+    for (std::size_t i = 0; i < scripts.size(); ++i) {
+        writeFileAtomically(figures + "/" + scripts[i].first + ".gp", scripts[i].second);
+        runs.emplace_back([&, i] { results[i] = runGnuplot(figures, scripts[i].first); });
     }
+    for (auto& t : runs) t.join();
+    for (const auto& r : results)
+        if (!r.empty()) problems.push_back(r);
     return problems;
 }
 

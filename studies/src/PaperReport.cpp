@@ -9,7 +9,6 @@
 
 #include "handexo/core/AtomicFile.h"
 #include "handexo/core/Diagnostics.h"
-#include "handexo/core/Table.h"
 #include "handexo/studies/SweepSummary.h"
 
 namespace handexo {
@@ -30,21 +29,6 @@ double get(const PaperCase& c, const std::string& key) {
 }
 
 bool oscillates(const PaperCase& c) { return c.summary.value("oscillating", false); }
-
-// mean motor torque while the driven joint flexes
-double closingMeanTorque(const std::string& folder) {
-    const Table t = readTable(folder + "/timeseries.csv");
-    const auto& speed = t.column(t.columns()[2]);  // the driven coordinate's speed
-    const auto& torque = t.column("motor_torque");
-    double sum = 0;
-    int n = 0;
-    for (std::size_t r = 0; r < speed.size(); ++r)
-        if (speed[r] > 0) {
-            sum += torque[r];
-            ++n;
-        }
-    return n ? sum / n : 0.0;
-}
 
 struct Finder {
     const std::vector<PaperCase>& cases;
@@ -90,7 +74,8 @@ std::vector<PaperCase> readPaperCases(const SweepPlan& plan, const std::string& 
                                       {"kp", &c.kp},
                                       {"kd", &c.kd}})
                 *slot = parameters.value(name, std::numeric_limits<double>::quiet_NaN());
-        c.closingMeanTorque = closingMeanTorque(caseDir(dir, sc));
+        c.closingMeanTorque =
+            o.summary.value("mean_motor_torque_closing", std::numeric_limits<double>::quiet_NaN());
         cases.push_back(std::move(c));
     }
     return cases;

@@ -54,6 +54,16 @@ nlohmann::json summarizeRun(const Table& table, const StudySummaryInputs& in) {
         }
         s["peak_ring_force_z_closing"] = closing;
         s["peak_ring_force_z_opening"] = opening;
+        // what the motor does while the finger closes: + drives flexion (assists), - resists
+        const auto& torque = table.column("motor_torque");
+        double sum = 0;
+        int n = 0;
+        for (std::size_t r = 0; r < torque.size(); ++r)
+            if (speed[r] > 0 && std::isfinite(torque[r])) {
+                sum += torque[r];
+                ++n;
+            }
+        s["mean_motor_torque_closing"] = n ? sum / n : 0.0;
     }
     s["peak_motor_angle_deg"] = peakAbs("motor_angle") * 180 / M_PI;
     s["peak_motor_torque"] = peakAbs("motor_torque");

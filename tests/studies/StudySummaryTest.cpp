@@ -58,7 +58,7 @@ TEST(SummarizeRun, PeaksByPhaseOfTheMotion) {
     for (int i = 0; i <= 100; ++i) {
         const double t = i * 0.01;
         const double f = t < 0.5 ? 3 * std::sin(2 * M_PI * t) : -std::sin(2 * M_PI * t);
-        table.appendRow({t, std::cos(M_PI * t), f, 0, 0});
+        table.appendRow({t, std::cos(M_PI * t), f, 0, t < 0.505 ? 0.2 : -1.0});
     }
     StudySummaryInputs in;
     in.drivenSpeedColumn = "q_speed";
@@ -66,6 +66,7 @@ TEST(SummarizeRun, PeaksByPhaseOfTheMotion) {
     EXPECT_NEAR(s["peak_ring_force_z_closing"].get<double>(), 3.0, 1e-12);
     EXPECT_NEAR(s["peak_ring_force_z_opening"].get<double>(), 1.0, 1e-12);
     EXPECT_NEAR(s["peak_ring_force_z"].get<double>(), 3.0, 1e-12);
+    EXPECT_NEAR(s["mean_motor_torque_closing"].get<double>(), 0.2, 1e-12);
     in.drivenSpeedColumn.clear();
     EXPECT_FALSE(summarizeRun(table, in).contains("peak_ring_force_z_closing"));
 }

@@ -22,7 +22,8 @@ struct PaperCase {
     std::string mode;  ///< passive | admittance
     double m = NAN, c = NAN, kp = NAN, kd = NAN;  ///< NaN for the passive case
     nlohmann::json summary;
-    /// time mean of the motor torque while the MCP flexes, N*m (sign: + drives flexion)
+    /// time mean of the motor torque while the MCP flexes, N*m (+ drives flexion); the run
+    /// summary's mean_motor_torque_closing
     double closingMeanTorque = NAN;
 };
 
