@@ -1,6 +1,7 @@
 #include "handexo/core/Table.h"
 
 #include <cmath>
+#include <charconv>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -41,17 +42,22 @@ const std::vector<double>& Table::column(const std::string& name) const {
 namespace {
 
 void writeRows(const Table& t, char separator, std::ostream& out) {
-    char buffer[32];
     for (std::size_t c = 0; c < t.columnCount(); ++c)
         out << (c ? std::string(1, separator) : "") << t.columns()[c];
     out << '\n';
+    // std::to_chars with precision 15 writes what printf's %.15g does, several times faster
+    std::string line;
+    char buffer[32];
     for (std::size_t r = 0; r < t.rowCount(); ++r) {
+        line.clear();
         for (std::size_t c = 0; c < t.columnCount(); ++c) {
-            std::snprintf(buffer, sizeof buffer, "%.15g", t.at(r, c));
-            if (c) out << separator;
-            out << buffer;
+            if (c) line += separator;
+            const auto end = std::to_chars(buffer, buffer + sizeof buffer, t.at(r, c),
+                                           std::chars_format::general, 15);
+            line.append(buffer, end.ptr);
         }
-        out << '\n';
+        line += '\n';
+        out.write(line.data(), std::streamsize(line.size()));
     }
 }
 

@@ -1,5 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <sstream>
+
 #include <filesystem>
 #include <fstream>
 
@@ -68,4 +73,32 @@ TEST(Table, ColumnsByName) {
     EXPECT_THROW(t.column("nope"), std::out_of_range);
     Table u({"a"});
     EXPECT_THROW(u.appendRow({1, 2}), std::invalid_argument);
+}
+
+TEST(Table, NumbersAreWrittenAsPrintfsPercent15g) {
+    // the files promise %.15g; the writer's faster formatting must give the same text
+    std::vector<double> values = {0.0, -0.0, 1.0, -1.5, 0.1, 1.0 / 3.0, 2.0 / 3.0, 1e-300, 1e300,
+                                  123456789012345678.0, 1e15, 1e16, 9.99999999999999e-5, 1e-5,
+                                  M_PI, -M_E * 1e-7, 0.000123456789012345};
+    std::uint64_t x = 88172645463325252ull;  // xorshift: reproducible bit patterns
+    for (int i = 0; i < 2000; ++i) {
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        double v;
+        std::memcpy(&v, &x, sizeof v);
+        if (std::isfinite(v)) values.push_back(v);
+        values.push_back(double(x % 100000) / 997.0 - 50);
+    }
+    Table t({"v"});
+    for (double v : values) t.appendRow({v});
+    std::istringstream csv(toCsv(t));
+    std::string line;
+    std::getline(csv, line);  // header
+    char expected[40];
+    for (double v : values) {
+        std::getline(csv, line);
+        std::snprintf(expected, sizeof expected, "%.15g", v);
+        ASSERT_EQ(line, expected);
+    }
 }
