@@ -7,6 +7,8 @@
 #include <map>
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
 #include "CliTestSupport.h"
 
 using namespace handexo::test;
@@ -128,4 +130,26 @@ TEST(SweepCommand, BadInputExitsWithTwo) {
     EXPECT_NE(typo.err.find("AdmittanceController has no attribute 'mass'"), std::string::npos)
         << typo.err;
     EXPECT_FALSE(fs::exists(dir / "o2"));
+}
+
+TEST(SweepCommand, ACaseIsWhatHandexoRunGivesWithItsSettings) {
+    const fs::path dir = testScratch("handexo_sweep_cli");
+    const fs::path sweep = writeSweep(dir, 0.1);
+    const CommandResult s =
+        runHandexo("sweep " + sweep.string() + " --out " + (dir / "s").string() + " --quiet", dir);
+    ASSERT_EQ(s.code, 0) << s.err;
+    const CommandResult r = runHandexo(
+        "run " + modelFile("studies/paper_admittance.xml") + " --out " + (dir / "r").string() +
+            " --set study.duration=0.1 --set controller.kp=1.5 --set controller.m=0.1 --quiet",
+        dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const fs::path sweepCase = dir / "s/cases/controller.kp=1.5,controller.m=0.1";
+    EXPECT_TRUE(readText(sweepCase / "timeseries.csv") == readText(dir / "r/timeseries.csv"));
+    auto summary = [](const fs::path& p) {
+        auto j = nlohmann::json::parse(readText(p / "summary.json"));
+        j.erase("wall_time_s");
+        j.erase("timing");
+        return j;
+    };
+    EXPECT_EQ(summary(sweepCase), summary(dir / "r"));
 }
