@@ -86,6 +86,16 @@ void ipoptWarm(benchmark::State& state) {
     run(state, [&](const LoadSharingProblem& p, LoadSharingResult& r) { solver.solve(p, r); });
 }
 
+// Mehrotra's predictor-corrector (Ipopt's option for LPs and convex QPs, which p = 2 is):
+// measured slower here (about 0.82 ms median against 0.63 ms for the tuned monotone warm start)
+void ipoptWarmMehrotra(benchmark::State& state) {
+    IpoptLoadSharingOptions options;
+    options.muStrategy = "adaptive";
+    options.stringOptions["mehrotra_algorithm"] = "yes";
+    IpoptLoadSharingSolver solver(options);
+    run(state, [&](const LoadSharingProblem& p, LoadSharingResult& r) { solver.solve(p, r); });
+}
+
 // Ipopt's own settings for what the solver tunes: warm start from mu_init 0.1 with pushes of
 // 1e-3, and one refinement step at least
 IpoptLoadSharingOptions untuned() {
@@ -124,6 +134,9 @@ void ipoptFresh(benchmark::State& state) {
 BENCHMARK(directWarm)->Name("LoadSharing/direct/warm");
 BENCHMARK(directCold)->Name("LoadSharing/direct/cold");
 BENCHMARK(ipoptWarm)->Name("LoadSharing/ipopt/warm")->Unit(benchmark::kMicrosecond);
+BENCHMARK(ipoptWarmMehrotra)
+    ->Name("LoadSharing/ipopt/warm_mehrotra")
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK(ipoptWarmUntuned)->Name("LoadSharing/ipopt/warm_untuned")->Unit(benchmark::kMicrosecond);
 BENCHMARK(ipoptKeptCold)->Name("LoadSharing/ipopt/kept_cold")->Unit(benchmark::kMicrosecond);
 BENCHMARK(ipoptFresh)->Name("LoadSharing/ipopt/fresh")->Unit(benchmark::kMicrosecond);

@@ -1,7 +1,9 @@
 #pragma once
 // What every test suite shares: small inline models and the text of an expected InputError.
 
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "handexo/core/Diagnostics.h"
 
@@ -21,6 +23,31 @@ std::string inputErrorOf(F&& f) {
         return e.what();
     }
     return "";
+}
+
+/// A summary.csv without its columns of times (timing.*, wall_time_s), which vary run to run.
+inline std::string withoutTimes(const std::string& csv) {
+    std::stringstream in(csv);
+    std::vector<bool> keep;
+    std::string out;
+    for (std::string line; std::getline(in, line);) {
+        std::vector<std::string> fields(1);
+        bool quoted = false;
+        for (char c : line) {
+            if (c == '"') quoted = !quoted;
+            if (c == ',' && !quoted)
+                fields.emplace_back();
+            else
+                fields.back() += c;
+        }
+        if (keep.empty())
+            for (const auto& f : fields)
+                keep.push_back(f.rfind("timing.", 0) != 0 && f != "wall_time_s");
+        for (std::size_t i = 0; i < fields.size(); ++i)
+            if (i < keep.size() && keep[i]) out += fields[i] + ",";
+        out += "\n";
+    }
+    return out;
 }
 
 }  // namespace handexo::test

@@ -59,10 +59,10 @@ void runStabilityMaps(const Options& o) {
         "every larger mass at that kp do not oscillate.\n\n";
     std::vector<std::pair<std::string, std::string>> boundaries;
     std::string timings;
-    for (const auto& [file, title] : std::vector<std::pair<std::string, std::string>>{
-             {"stability_map", "continuous"},
-             {"stability_map_155hz", "155 Hz"},
-             {"stability_map_50hz", "50 Hz"}}) {
+    for (const auto& [file, title] :
+         std::vector<std::pair<std::string, std::string>>{{"stability_map", "continuous"},
+                                                          {"stability_map_155hz", "155 Hz"},
+                                                          {"stability_map_50hz", "50 Hz"}}) {
         const SweepPlan plan = planWith(modelsDir() + "/studies/" + file + ".xml", o.settings);
         const auto t0 = std::chrono::steady_clock::now();
         runWithBar(plan, out + "/" + plan.name, o.jobs, o.quiet, title);
@@ -101,7 +101,8 @@ void addPaperCommand(CLI::App& app) {
     cmd->add_option("--jobs", o->jobs, "worker threads (default: the machine's cores)");
     cmd->add_option("--set", o->settings,
                     "change an attribute in every case: COMPONENT.ATTRIBUTE=VALUE");
-    cmd->add_option("--sweep", o->sweep, "the paper sweep file (default: models/studies/paper.xml)");
+    cmd->add_option("--sweep", o->sweep,
+                    "the paper sweep file (default: models/studies/paper.xml)");
     cmd->add_flag("--quiet", o->quiet, "no progress bar");
     cmd->add_flag("--stability-map", o->stabilityMap,
                   "instead: kp x m maps of peak force and oscillation, continuous and at 155 and "
@@ -109,8 +110,7 @@ void addPaperCommand(CLI::App& app) {
     cmd->callback([o] {
         if (o->stabilityMap) return runStabilityMaps(*o);
         const auto start = std::chrono::steady_clock::now();
-        const std::string file =
-            o->sweep.empty() ? modelsDir() + "/studies/paper.xml" : o->sweep;
+        const std::string file = o->sweep.empty() ? modelsDir() + "/studies/paper.xml" : o->sweep;
         const SweepPlan plan = planWith(file, o->settings);
         const SweepReport report = runWithBar(plan, o->out, o->jobs, o->quiet, "paper");
         if (report.progress.failed > 0)

@@ -128,8 +128,7 @@ void addSweepCommand(CLI::App& app) {
             options.shard = ranks.rank + 1;
             options.shards = ranks.size;
             if (options.jobs == 0)  // share the node's cores among its ranks
-                options.jobs =
-                    std::max(1, int(std::thread::hardware_concurrency()) / ranks.size);
+                options.jobs = std::max(1, int(std::thread::hardware_concurrency()) / ranks.size);
         }
         const ParametricStudy study(readSweepFile(o->sweep, registry()), registry());
         ProgressBar bar(ranks.size > 1 ? "sweep rank " + std::to_string(ranks.rank) : "sweep",
@@ -149,10 +148,9 @@ void addSweepCommand(CLI::App& app) {
         }
         if (!o->quiet && ranks.rank == 0)
             std::cerr << "\nsweep '" << study.plan().name << "': " << report.progress.done << " of "
-                      << report.progress.total << " cases complete ("
-                      << report.progress.failed << " failed, " << report.progress.skipped
-                      << " from before) in " << report.wallSeconds << " s; wrote " << o->out
-                      << "/summary.csv\n";
+                      << report.progress.total << " cases complete (" << report.progress.failed
+                      << " failed, " << report.progress.skipped << " from before) in "
+                      << report.wallSeconds << " s; wrote " << o->out << "/summary.csv\n";
     });
 }
 
@@ -165,8 +163,7 @@ void addMergeCommand(CLI::App& app) {
     };
     auto o = std::make_shared<Options>();
     cmd->add_option("DIR", o->dirs, "shard output folders of one sweep")->required();
-    cmd->add_option("--out", o->out, "folder for the merged summary.csv and plan.json")
-        ->required();
+    cmd->add_option("--out", o->out, "folder for the merged summary.csv and plan.json")->required();
     cmd->add_flag("--allow-missing", o->allowMissing,
                   "write the summary even if some cases are in no folder (status 'missing')");
     cmd->callback([o] {

@@ -69,8 +69,8 @@ void Controller::setParameters(const Model& model, SimTK::State& state,
                                const std::vector<double>& values) const {
     const auto names = law().parameterNames();
     if (values.size() != names.size())
-        throw std::invalid_argument(typeName() + " '" + name() + "': " +
-                                    std::to_string(names.size()) + " parameters, given " +
+        throw std::invalid_argument(typeName() + " '" + name() +
+                                    "': " + std::to_string(names.size()) + " parameters, given " +
                                     std::to_string(values.size()));
     const Handle handle = bind(model);
     for (std::size_t i = 0; i < names.size(); ++i) handle.setParameter(state, names[i], values[i]);

@@ -53,9 +53,9 @@ private:
 };
 
 /// Runs ControllerImpl::sample at the controller's rate: at t_k = k / rate (k = 0, 1, ...), each
-/// the double nearest the exact sample time, so a sample due at a study's frame time (frame k / 1000
-/// s, say) falls on exactly that double instead of an ulp beside it, where an integrator would be
-/// asked for a step of 1e-16 s (Simbody's PeriodicEventHandler accumulates k * period instead).
+/// the double nearest the exact sample time, so a sample due at a study's frame time (frame k /
+/// 1000 s, say) falls on exactly that double instead of an ulp beside it, where an integrator would
+/// be asked for a step of 1e-16 s (Simbody's PeriodicEventHandler accumulates k * period instead).
 class ControllerSampler : public SimTK::ScheduledEventHandler {
 public:
     ControllerSampler(const ControllerImpl& impl, double rate) : m_impl(impl), m_rate(rate) {}

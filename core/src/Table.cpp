@@ -1,7 +1,7 @@
 #include "handexo/core/Table.h"
 
-#include <cmath>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>

@@ -163,11 +163,13 @@ void Motor::describe(const Model& model, const State& state, nlohmann::json& out
     out["torque"] = t.total;
 }
 
-std::vector<std::string> Motor::stateAttributes() const { return {"damping", "coulomb_friction"}; }
+std::vector<std::string> Motor::stateAttributes() const {
+    return {"damping", "coulomb_friction"};
+}
 
 void Motor::applyStateAttributes(const Model& model, const ComponentSpec& spec,
                                  SimTK::State& state) const {
-    const MotorSpec& edited = specOfMyType(spec);
+    const MotorSpec& edited = specAs<MotorSpec>(*this, spec);
     const Handle motor = bind(model);
     motor.setDamping(state, edited.damping);
     motor.setCoulombFriction(state, edited.coulomb_friction);

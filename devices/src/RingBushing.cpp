@@ -109,11 +109,13 @@ void RingBushing::describe(const Model& model, const SimTK::State& state,
     out["force_in_ring"] = o.forceInRing;
 }
 
-std::vector<std::string> RingBushing::stateAttributes() const { return {"stiffness", "damping"}; }
+std::vector<std::string> RingBushing::stateAttributes() const {
+    return {"stiffness", "damping"};
+}
 
 void RingBushing::applyStateAttributes(const Model& model, const ComponentSpec& spec,
                                        SimTK::State& state) const {
-    const RingBushingSpec& edited = specOfMyType(spec);
+    const RingBushingSpec& edited = specAs<RingBushingSpec>(*this, spec);
     const Handle ring = bind(model);
     ring.setStiffness(state, edited.stiffness);
     ring.setDamping(state, edited.damping);

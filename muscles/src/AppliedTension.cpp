@@ -11,7 +11,8 @@ void AppliedTension::set(SimTK::State& state, double tension) const {
 
 void AppliedTension::rampTo(SimTK::State& state, double tension, double duration) const {
     if (!m_force) throw std::logic_error("AppliedTension::rampTo on an unbound handle");
-    if (!(duration > 0)) throw std::invalid_argument("AppliedTension::rampTo: duration must be > 0");
+    if (!(duration > 0))
+        throw std::invalid_argument("AppliedTension::rampTo: duration must be > 0");
     const double t = state.getTime();
     m_force->setRamp(state, {m_force->getTension(state), tension, t, duration});
 }

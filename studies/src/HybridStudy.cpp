@@ -225,9 +225,9 @@ StudyRun HybridStudy::run(const SimTK::State& initial,
         integrationTime += lap(clock);
         const SimTK::State& s = integrator->getState();
         if (std::abs(s.getTime() - t) > 1e-9 * std::max(1.0, t))
-            throw std::runtime_error("the integrator stopped at t = " +
-                                     std::to_string(s.getTime()) + " s instead of the frame at " +
-                                     std::to_string(t) + " s");
+            throw std::runtime_error(
+                "the integrator stopped at t = " + std::to_string(s.getTime()) +
+                " s instead of the frame at " + std::to_string(t) + " s");
         model.system().realize(s, SimTK::Stage::Acceleration);
         model.matter().findMotionForces(s, motionForces);
         inverseTime += lap(clock);

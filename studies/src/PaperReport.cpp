@@ -21,14 +21,18 @@ std::string fmt(const char* format, double v) {
     return buffer;
 }
 
-std::string number(double v) { return std::isnan(v) ? "" : fmt("%.15g", v); }
+std::string number(double v) {
+    return std::isnan(v) ? "" : fmt("%.15g", v);
+}
 
 double get(const PaperCase& c, const std::string& key) {
     const auto it = c.summary.find(key);
     return it == c.summary.end() || !it->is_number() ? NAN : it->get<double>();
 }
 
-bool oscillates(const PaperCase& c) { return c.summary.value("oscillating", false); }
+bool oscillates(const PaperCase& c) {
+    return c.summary.value("oscillating", false);
+}
 
 struct Finder {
     const std::vector<PaperCase>& cases;
@@ -51,7 +55,9 @@ struct Finder {
     }
 };
 
-std::string yesNo(bool b) { return b ? "yes" : "no"; }
+std::string yesNo(bool b) {
+    return b ? "yes" : "no";
+}
 
 }  // namespace
 
@@ -66,8 +72,8 @@ std::vector<PaperCase> readPaperCases(const SweepPlan& plan, const std::string& 
         c.id = sc.id;
         c.summary = o.summary;
         const auto& parameters = o.summary.at("parameters");
-        c.mode = parameters.value("controller", "") == "PassiveController" ? "passive"
-                                                                            : "admittance";
+        c.mode =
+            parameters.value("controller", "") == "PassiveController" ? "passive" : "admittance";
         if (c.mode == "admittance")
             for (auto [name, slot] : {std::pair<const char*, double*>{"m", &c.m},
                                       {"c", &c.c},
@@ -123,18 +129,18 @@ std::vector<PaperClaim> comparePaper(const std::vector<PaperCase>& cases) {
                     fmt("%+.2f", angle - 14), angle < 14 && angle > 13, "calibrated"});
 
     // the best assistance among the admittance cases, both ways
-    for (const auto& [key, what] :
-         std::vector<std::pair<std::string, std::string>>{
+    for (const auto& [key, what] : std::vector<std::pair<std::string, std::string>>{
              {"peak_ring_force_z", "over the cycle"}, {"peak_ring_force_z_closing", "closing"}}) {
         const PaperCase* best = nullptr;
         for (const auto& c : cases)
-            if (c.mode == "admittance" && !oscillates(c) && (!best || get(c, key) < get(*best, key)))
+            if (c.mode == "admittance" && !oscillates(c) &&
+                (!best || get(c, key) < get(*best, key)))
                 best = &c;
         const PaperCase& paperBest = f.at(0.01, 1);
         const double ours = get(paperBest, key), base = get(passive, key);
         const double reduction = 100 * (1 - ours / base);
-        rows.push_back({"m = 0.01, kp = 1: peak ring force, " + what + " (N)", "0.52 (the smallest)",
-                        fmt("%.3f", ours), fmt("%+.3f", ours - 0.52),
+        rows.push_back({"m = 0.01, kp = 1: peak ring force, " + what + " (N)",
+                        "0.52 (the smallest)", fmt("%.3f", ours), fmt("%+.3f", ours - 0.52),
                         std::abs(ours - 0.52) < 0.1 && best == &paperBest,
                         best ? "smallest of our calm cases: " + best->id + " at " +
                                    fmt("%.3f", get(*best, key)) + " N"
@@ -166,7 +172,8 @@ std::vector<PaperClaim> comparePaper(const std::vector<PaperCase>& cases) {
     for (auto [m, kp] : std::vector<std::pair<double, double>>{
              {0.1, 0.1}, {0.1, 1}, {0.01, 0.1}, {0.01, 0.5}, {0.01, 1}}) {
         calm = calm && !oscillates(f.at(m, kp));
-        calmList += (calmList.empty() ? "" : ", ") + fmt("%.3f", get(f.at(m, kp), "oscillation_index"));
+        calmList +=
+            (calmList.empty() ? "" : ", ") + fmt("%.3f", get(f.at(m, kp), "oscillation_index"));
     }
     rows.push_back({"kp up to 1 (m = 0.1 and 0.01) does not oscillate", "yes", yesNo(calm),
                     "indices " + calmList, calm, ""});
@@ -186,8 +193,9 @@ std::vector<PaperClaim> comparePaper(const std::vector<PaperCase>& cases) {
         increasing = increasing && peak > previous;
         previous = peak;
     }
-    rows.push_back({"kp = 1: a larger m gives less assistance (peak force for m = 0.01, 0.1, 1, 10)",
-                    "yes, increasing", masses + " N", "", increasing, ""});
+    rows.push_back(
+        {"kp = 1: a larger m gives less assistance (peak force for m = 0.01, 0.1, 1, 10)",
+         "yes, increasing", masses + " N", "", increasing, ""});
     const PaperCase& m10 = f.at(10, 1);
     const PaperCase& m001 = f.at(0.01, 1);
     const bool opposite = m10.closingMeanTorque * m001.closingMeanTorque < 0;
@@ -198,8 +206,8 @@ std::vector<PaperClaim> comparePaper(const std::vector<PaperCase>& cases) {
                     "", opposite, "time means over the closing phase"});
     const double p10 = get(m10, "peak_ring_force_z");
     rows.push_back({"m = 10: peak ring force above passive (N)", "yes (resistance)",
-                    fmt("%.3f", p10), fmt("%+.3f vs passive", p10 - passivePeak),
-                    p10 > passivePeak, ""});
+                    fmt("%.3f", p10), fmt("%+.3f vs passive", p10 - passivePeak), p10 > passivePeak,
+                    ""});
 
     // activations
     for (const auto& [key, group] : std::vector<std::pair<std::string, std::string>>{
@@ -230,7 +238,8 @@ std::string paperComparisonMarkdown(const std::vector<PaperClaim>& claims) {
             << " | " << (c.agrees ? "yes" : "**no**") << " | " << c.note << " |\n";
         disagreements += c.agrees ? 0 : 1;
     }
-    out << "\n" << claims.size() - disagreements << " of " << claims.size()
+    out << "\n"
+        << claims.size() - disagreements << " of " << claims.size()
         << " agree. Where we disagree:\n\n";
     for (const auto& c : claims)
         if (!c.agrees)

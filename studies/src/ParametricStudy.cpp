@@ -35,8 +35,8 @@ std::string withoutDegrees(const std::string& attribute) {
 
 struct ParametricStudy::Impl {
     SweepPlan plan;
-    const Registry registry;  // a copy: the study may outlive the caller's
-    std::map<std::string, ModelSpec> studies;                      // by path, read once
+    const Registry registry;                   // a copy: the study may outlive the caller's
+    std::map<std::string, ModelSpec> studies;  // by path, read once
     std::map<std::pair<std::string, std::string>, Target> targets;  // (study, parameter)
 
     // the built models, one per worker, study and set of rebuilding settings. Per worker: two
@@ -148,7 +148,9 @@ ParametricStudy::ParametricStudy(SweepPlan plan, const Registry& registry)
 
 ParametricStudy::~ParametricStudy() = default;
 
-const SweepPlan& ParametricStudy::plan() const { return m_impl->plan; }
+const SweepPlan& ParametricStudy::plan() const {
+    return m_impl->plan;
+}
 
 SweepReport ParametricStudy::run(const std::string& dir, const SweepOptions& options) const {
     namespace fs = std::filesystem;

@@ -85,9 +85,9 @@ void writeStabilityMap(const StabilityMap& map, const std::string& dir) {
              "oscillating,failed\n";
     for (const auto& c : map.cells)
         cells << num(c.kp) << ',' << num(c.m) << ',' << num(std::log10(c.kp)) << ','
-              << num(std::log10(c.m)) << ',' << num(c.peakForce) << ','
-              << num(c.peakClosingForce) << ',' << num(c.oscillationIndex) << ','
-              << (c.oscillating ? 1 : 0) << ',' << (c.failed ? 1 : 0) << '\n';
+              << num(std::log10(c.m)) << ',' << num(c.peakForce) << ',' << num(c.peakClosingForce)
+              << ',' << num(c.oscillationIndex) << ',' << (c.oscillating ? 1 : 0) << ','
+              << (c.failed ? 1 : 0) << '\n';
     boundary << "kp,log10_kp,smallest_calm_m,log10_smallest_calm_m,best_m,best_peak_ring_force_z,"
                 "best_at_boundary\n";
     for (const auto& b : map.boundary)
@@ -102,13 +102,14 @@ std::string stabilityMarkdown(const StabilityMap& map) {
     std::ostringstream out;
     int oscillating = 0, atBoundary = 0, withCalm = 0;
     for (const auto& c : map.cells) oscillating += c.oscillating;
-    out << "## " << map.name << "\n\n" << map.cells.size() << " runs, " << oscillating
-        << " oscillating (or failed).\n\n"
+    out << "## " << map.name << "\n\n"
+        << map.cells.size() << " runs, " << oscillating << " oscillating (or failed).\n\n"
         << "| kp | smallest calm m (kg) | calm m of least peak force (kg) | its peak force (N) | "
            "at the boundary |\n|---|---|---|---|---|\n";
     for (const auto& b : map.boundary) {
-        out << "| " << num(b.kp) << " | " << (std::isnan(b.smallestCalmMass) ? "none" : num(b.smallestCalmMass))
-            << " | " << num(b.bestMass) << " | " << num(b.bestForce) << " | "
+        out << "| " << num(b.kp) << " | "
+            << (std::isnan(b.smallestCalmMass) ? "none" : num(b.smallestCalmMass)) << " | "
+            << num(b.bestMass) << " | " << num(b.bestForce) << " | "
             << (b.bestAtBoundary ? "yes" : "no") << " |\n";
         withCalm += !std::isnan(b.bestMass);
         atBoundary += b.bestAtBoundary;
@@ -117,8 +118,8 @@ std::string stabilityMarkdown(const StabilityMap& map) {
         << " gains with a calm mass, the least peak force is at the smallest calm mass";
     if (map.best >= 0) {
         const StabilityCell& best = map.cells[map.best];
-        out << "; over the grid the least is " << num(best.peakForce) << " N at kp = "
-            << num(best.kp) << ", m = " << num(best.m) << " kg";
+        out << "; over the grid the least is " << num(best.peakForce)
+            << " N at kp = " << num(best.kp) << ", m = " << num(best.m) << " kg";
     }
     out << ".\n\n";
     return out.str();

@@ -40,8 +40,8 @@ std::string formatValue(double v) {
 std::string safeId(const std::string& text) {
     std::string id = text;
     for (char& c : id)
-        if (!(std::isalnum(static_cast<unsigned char>(c)) || std::string("._=,+-").find(c) !=
-                                                                   std::string::npos))
+        if (!(std::isalnum(static_cast<unsigned char>(c)) ||
+              std::string("._=,+-").find(c) != std::string::npos))
             c = '_';
     return id;
 }
@@ -171,8 +171,8 @@ SweepPlan planSweep(const SweepSpec& spec, const std::string& sourceFile) {
         c.settings = common;
         std::string id;
         for (std::size_t i = 0; i < values.size(); ++i) {
-            c.settings.push_back(setting(spec.axes[i], spec.axes[i].parameter,
-                                         values[i][combination[i]]));
+            c.settings.push_back(
+                setting(spec.axes[i], spec.axes[i].parameter, values[i][combination[i]]));
             id += (id.empty() ? "" : ",") + c.settings.back().text();
         }
         c.id = safeId(id);
@@ -191,9 +191,9 @@ SweepPlan readSweepFile(const std::string& path, const Registry& registry) {
             ++count;
         }
     if (count != 1)
-        throw InputError(SourceLocation{path, 0}, "", "",
-                         "a sweep file needs exactly one <Sweep> (found " + std::to_string(count) +
-                             ")");
+        throw InputError(
+            SourceLocation{path, 0}, "", "",
+            "a sweep file needs exactly one <Sweep> (found " + std::to_string(count) + ")");
     // the reader checks attributes; the component checks the combination
     Diagnostics diagnostics;
     Sweep(*sweep).validate(diagnostics);

@@ -39,7 +39,9 @@ std::string csvField(const std::string& text) {
 
 }  // namespace
 
-std::string caseDir(const std::string& dir, const SweepCase& c) { return dir + "/cases/" + c.id; }
+std::string caseDir(const std::string& dir, const SweepCase& c) {
+    return dir + "/cases/" + c.id;
+}
 
 std::string toString(CaseOutcome::Status s) {
     switch (s) {

@@ -1,7 +1,6 @@
 // The handexo command as a user runs it: exit codes, messages on stderr, output on stdout.
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -9,33 +8,20 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "CliTestSupport.h"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-struct CommandResult {
-    int code = -1;
-    std::string out, err;
-};
+using handexo::test::CommandResult;
 
-// runs `handexo ARGS`, capturing stdout and stderr
-CommandResult handexo(const std::string& args) {
-    const fs::path dir = fs::temp_directory_path() / "handexo_cli_test";
-    fs::create_directories(dir);
-    // per-test files: ctest runs the tests in parallel processes
+// runs `handexo ARGS`, capturing stdout and stderr in a folder of the test's own
+CommandResult cli(const std::string& args) {
     const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    const std::string out = (dir / (test + ".out")).string(),
-                      err = (dir / (test + ".err")).string();
-    const std::string command = std::string(HANDEXO_EXE) + " " + args + " >" + out + " 2>" + err;
-    CommandResult r;
-    const int status = std::system(command.c_str());
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    std::stringstream o, e;
-    o << std::ifstream(out).rdbuf();
-    e << std::ifstream(err).rdbuf();
-    r.out = o.str();
-    r.err = e.str();
-    return r;
+    const fs::path dir = fs::temp_directory_path() / "handexo_cli_test" / test;
+    fs::create_directories(dir);
+    return handexo::test::runHandexo(args, dir);
 }
 
 std::string model(const std::string& name) {
@@ -52,14 +38,14 @@ fs::path writeModel(const std::string& name, const std::string& text) {
 }  // namespace
 
 TEST(Cli, ValidatePrintsTheSummary) {
-    const CommandResult r = handexo("validate " + model("pendulum.xml"));
+    const CommandResult r = cli("validate " + model("pendulum.xml"));
     EXPECT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.out.find("independent degrees of freedom 1"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("bodies       1: bob"), std::string::npos) << r.out;
 }
 
 TEST(Cli, ValidateJsonIsMachineReadable) {
-    const CommandResult r = handexo("validate " + model("pendulum.xml") + " --json");
+    const CommandResult r = cli("validate " + model("pendulum.xml") + " --json");
     ASSERT_EQ(r.code, 0) << r.err;
     const auto j = nlohmann::json::parse(r.out);
     EXPECT_EQ(j["mobilities"], 1);
@@ -69,24 +55,24 @@ TEST(Cli, ValidateJsonIsMachineReadable) {
 TEST(Cli, BadInputExitsWithTwoAndFileLineOnStderr) {
     const fs::path bad = writeModel(
         "bad.xml", "<handexo version=\"1\">\n<Body name=\"b\" mass=\"-1\"/>\n</handexo>\n");
-    const CommandResult r = handexo("validate " + bad.string());
+    const CommandResult r = cli("validate " + bad.string());
     EXPECT_EQ(r.code, 2);
     EXPECT_EQ(r.err, bad.string() + ":2: error: Body 'b': mass must be >= 0 kg (got -1)\n");
     EXPECT_EQ(r.out, "");
-    const CommandResult missing = handexo("validate /nonexistent.xml");
+    const CommandResult missing = cli("validate /nonexistent.xml");
     EXPECT_EQ(missing.code, 2);
     EXPECT_NE(missing.err.find("cannot open model file"), std::string::npos);
 }
 
 TEST(Cli, UsageErrorsExitWithTwo) {
-    EXPECT_EQ(handexo("").code, 2);
-    EXPECT_EQ(handexo("frobnicate").code, 2);
-    EXPECT_EQ(handexo("validate").code, 2);
-    EXPECT_EQ(handexo("validate --help").code, 0);
+    EXPECT_EQ(cli("").code, 2);
+    EXPECT_EQ(cli("frobnicate").code, 2);
+    EXPECT_EQ(cli("validate").code, 2);
+    EXPECT_EQ(cli("validate --help").code, 0);
 }
 
 TEST(Cli, SchemaListsAttributesWithUnitsAndDefaults) {
-    const CommandResult r = handexo("schema Body --json");
+    const CommandResult r = cli("schema Body --json");
     ASSERT_EQ(r.code, 0) << r.err;
     const auto j = nlohmann::json::parse(r.out);
     const auto& mass = j["Body"]["attributes"][0];
@@ -94,10 +80,10 @@ TEST(Cli, SchemaListsAttributesWithUnitsAndDefaults) {
     EXPECT_EQ(mass["unit"], "kg");
     EXPECT_EQ(mass["required"], true);
     EXPECT_EQ(mass["bounds"], ">= 0 kg");
-    const CommandResult text = handexo("schema");
+    const CommandResult text = cli("schema");
     EXPECT_EQ(text.code, 0);
     EXPECT_NE(text.out.find("<PinJoint>"), std::string::npos);
-    const CommandResult unknown = handexo("schema Bdy");
+    const CommandResult unknown = cli("schema Bdy");
     EXPECT_EQ(unknown.code, 2);
     EXPECT_NE(unknown.err.find("did you mean 'Body'?"), std::string::npos) << unknown.err;
 }
@@ -105,8 +91,8 @@ TEST(Cli, SchemaListsAttributesWithUnitsAndDefaults) {
 TEST(Cli, RunWritesTheTableTwiceAndTheSummary) {
     const fs::path out = fs::temp_directory_path() / "handexo_cli_test" / "run";
     fs::remove_all(out);
-    const CommandResult r = handexo("run " + model("studies/paper_passive.xml") + " --out " +
-                                    out.string() + " --set study.duration=0.05 --quiet");
+    const CommandResult r = cli("run " + model("studies/paper_passive.xml") + " --out " +
+                                out.string() + " --set study.duration=0.05 --quiet");
     ASSERT_EQ(r.code, 0) << r.err;
     std::ifstream csv(out / "timeseries.csv"), sto(out / "timeseries.sto");
     std::string csvHeader, stoLine, stoHeader;
@@ -127,15 +113,15 @@ TEST(Cli, RunWritesTheTableTwiceAndTheSummary) {
 }
 
 TEST(Cli, RunRejectsBadSettingsWithTheirFileAndLine) {
-    const CommandResult typo = handexo("run " + model("studies/paper_passive.xml") +
-                                       " --out /tmp/never --set motor.dampng=1");
+    const CommandResult typo =
+        cli("run " + model("studies/paper_passive.xml") + " --out /tmp/never --set motor.dampng=1");
     EXPECT_EQ(typo.code, 2);
     EXPECT_NE(typo.err.find("exo.xml:"), std::string::npos) << typo.err;
     EXPECT_NE(typo.err.find("Motor 'motor': has no attribute 'dampng'; did you mean 'damping'?"),
               std::string::npos)
         << typo.err;
     const CommandResult syntax =
-        handexo("run " + model("studies/paper_passive.xml") + " --out /tmp/never --set kp");
+        cli("run " + model("studies/paper_passive.xml") + " --out /tmp/never --set kp");
     EXPECT_EQ(syntax.code, 2);
     EXPECT_FALSE(fs::exists("/tmp/never/summary.json"));
 }

@@ -10,6 +10,8 @@
 #include <sstream>
 #include <string>
 
+#include "TestSupport.h"
+
 namespace handexo::test {
 
 struct CommandResult {
@@ -46,31 +48,6 @@ inline CommandResult runHandexo(const std::string& args, const std::filesystem::
 
 inline std::string modelFile(const std::string& name) {
     return std::string(HANDEXO_MODELS_DIR) + "/" + name;
-}
-
-/// A summary.csv without its columns of times (timing.*, wall_time_s), which vary run to run.
-inline std::string withoutTimes(const std::string& csv) {
-    std::stringstream in(csv);
-    std::vector<bool> keep;
-    std::string out;
-    for (std::string line; std::getline(in, line);) {
-        std::vector<std::string> fields(1);
-        bool quoted = false;
-        for (char c : line) {
-            if (c == '"') quoted = !quoted;
-            if (c == ',' && !quoted)
-                fields.emplace_back();
-            else
-                fields.back() += c;
-        }
-        if (keep.empty())
-            for (const auto& f : fields)
-                keep.push_back(f.rfind("timing.", 0) != 0 && f != "wall_time_s");
-        for (std::size_t i = 0; i < fields.size(); ++i)
-            if (i < keep.size() && keep[i]) out += fields[i] + ",";
-        out += "\n";
-    }
-    return out;
 }
 
 }  // namespace handexo::test

@@ -20,9 +20,10 @@ TEST(PaperCommand, WritesTheTableTheComparisonAndTheFigures) {
     for (char c : table) rows += c == '\n';
     EXPECT_EQ(rows, 11);  // header and ten cases
     const std::string comparison = readText(dir / "out/paper_comparison.md");
-    for (const char* claim : {"| passive: peak ring force over the cycle (N) | slightly under 1.45",
-                              "m = 0.01, kp = 1: reduction from passive",
-                              "m = 0.1, kp = 2 oscillates", "m = 10: peak ring force above passive"})
+    for (const char* claim :
+         {"| passive: peak ring force over the cycle (N) | slightly under 1.45",
+          "m = 0.01, kp = 1: reduction from passive", "m = 0.1, kp = 2 oscillates",
+          "m = 10: peak ring force above passive"})
         EXPECT_NE(comparison.find(claim), std::string::npos) << claim;
     for (const char* fig : {"fig7", "fig8", "fig9", "fig10", "fig11"})
         for (const char* ext : {".gp", ".png", ".svg"}) {

@@ -2,7 +2,6 @@
 // given directly, bad input (exit 2, FILE:LINE on stderr, nothing written), and compare.
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -10,14 +9,13 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "CliTestSupport.h"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-struct CommandResult {
-    int code = -1;
-    std::string out, err;
-};
+using handexo::test::CommandResult;
 
 fs::path scratch() {
     const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
@@ -26,19 +24,8 @@ fs::path scratch() {
     return dir;
 }
 
-CommandResult handexo(const std::string& args) {
-    const fs::path dir = scratch();
-    const std::string out = (dir / "stdout").string(), err = (dir / "stderr").string();
-    const std::string command = std::string(HANDEXO_EXE) + " " + args + " >" + out + " 2>" + err;
-    CommandResult r;
-    const int status = std::system(command.c_str());
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    std::stringstream o, e;
-    o << std::ifstream(out).rdbuf();
-    e << std::ifstream(err).rdbuf();
-    r.out = o.str();
-    r.err = e.str();
-    return r;
+CommandResult cli(const std::string& args) {
+    return handexo::test::runHandexo(args, scratch());
 }
 
 std::string shipped(const std::string& file) {
@@ -54,7 +41,7 @@ nlohmann::json readJson(const fs::path& p) {
 
 TEST(SessionCommands, ProcessTheShippedSession) {
     const fs::path out = scratch() / "processed";
-    const CommandResult r = handexo("process --out " + out.string());
+    const CommandResult r = cli("process --out " + out.string());
     ASSERT_EQ(r.code, 0) << r.err;
     for (const char* f : {"cycles.csv", "cycles.sto", "signals.csv", "session_summary.json",
                           "fig4_motor.gp", "fig5_force.gp", "fig6_emg.gp"})
@@ -74,12 +61,12 @@ TEST(SessionCommands, ProcessFilesGivenDirectlyWithMappedColumns) {
     std::stringstream body;
     body << in.rdbuf();
     std::ofstream(dir / "dev.csv") << "t,enc,Fx,Fy,Fz\n" << body.str();
-    const CommandResult r = handexo(
-        "process --device " + (dir / "dev.csv").string() + " --emg " + shipped("emg.csv") +
-        " --column time=t --column motor_position=enc --column force_x=Fx --column force_y=Fy "
-        "--column force_z=Fz --position-unit ticks --emg-channels 'FDI EDC' --set "
-        "processing.rms_window=40 --out " +
-        (dir / "out").string() + " --quiet");
+    const CommandResult r =
+        cli("process --device " + (dir / "dev.csv").string() + " --emg " + shipped("emg.csv") +
+            " --column time=t --column motor_position=enc --column force_x=Fx --column force_y=Fy "
+            "--column force_z=Fz --position-unit ticks --emg-channels 'FDI EDC' --set "
+            "processing.rms_window=40 --out " +
+            (dir / "out").string() + " --quiet");
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(r.err, "");
     const auto j = readJson(dir / "out" / "session_summary.json");
@@ -94,49 +81,48 @@ TEST(SessionCommands, BadInputExitsWithTwoAndWritesNothing) {
     const fs::path out = dir / "out";
     fs::remove_all(out);
     const CommandResult r =
-        handexo("process --device " + (dir / "bad.csv").string() + " --out " + out.string());
+        cli("process --device " + (dir / "bad.csv").string() + " --out " + out.string());
     EXPECT_EQ(r.code, 2);
     EXPECT_EQ(r.err, (dir / "bad.csv").string() +
                          ":4: error: column 'time' goes from 0.1 to 0.05 s; expected strictly "
                          "increasing time\n");
     EXPECT_FALSE(fs::exists(out));
 
-    const CommandResult unknown = handexo("process --set processing.cutof=3 --out " + out.string());
+    const CommandResult unknown = cli("process --set processing.cutof=3 --out " + out.string());
     EXPECT_EQ(unknown.code, 2);
     EXPECT_NE(unknown.err.find("has no attribute 'cutof'"), std::string::npos) << unknown.err;
-    const CommandResult role = handexo("process --column speed=x --out " + out.string());
+    const CommandResult role = cli("process --column speed=x --out " + out.string());
     EXPECT_EQ(role.code, 2);
     EXPECT_NE(role.err.find("--column 'speed=x': expected ROLE=NAME"), std::string::npos);
     EXPECT_FALSE(fs::exists(out));
 }
 
 TEST(SessionCommands, SchemaDocumentsTheSessionFile) {
-    const CommandResult r = handexo("schema Processing");
+    const CommandResult r = cli("schema Processing");
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.out.find("position_cutoff"), std::string::npos);
     EXPECT_NE(r.out.find("default 8"), std::string::npos);
-    EXPECT_NE(handexo("schema Session").out.find("extension_at"), std::string::npos);
+    EXPECT_NE(cli("schema Session").out.find("extension_at"), std::string::npos);
 }
 
 TEST(SessionCommands, SynthesizeFromARunThenProcessAndCompare) {
     const fs::path dir = scratch();
     // sample the shipped simulation again, as .mat with radians, another seed
-    const CommandResult synth = handexo(
-        "synth-session --sim " + shipped("simulation.csv") +
-        " --format mat --position-unit rad --seed 3 --quiet --out " + (dir / "session").string());
+    const CommandResult synth = cli("synth-session --sim " + shipped("simulation.csv") +
+                                    " --format mat --position-unit rad --seed 3 --quiet --out " +
+                                    (dir / "session").string());
     ASSERT_EQ(synth.code, 0) << synth.err;
     for (const char* f :
          {"device.mat", "emg.mat", "session.xml", "synthesis.json", "simulation.csv"})
         EXPECT_TRUE(fs::exists(dir / "session" / f)) << f;
     EXPECT_EQ(readJson(dir / "session" / "synthesis.json")["seed"], 3);
 
-    const CommandResult processed =
-        handexo("process " + (dir / "session" / "session.xml").string() + " --quiet --out " +
-                (dir / "processed").string());
+    const CommandResult processed = cli("process " + (dir / "session" / "session.xml").string() +
+                                        " --quiet --out " + (dir / "processed").string());
     ASSERT_EQ(processed.code, 0) << processed.err;
     const CommandResult compare =
-        handexo("compare --sim " + (dir / "session" / "simulation.csv").string() + " --session " +
-                (dir / "processed").string());
+        cli("compare --sim " + (dir / "session" / "simulation.csv").string() + " --session " +
+            (dir / "processed").string());
     ASSERT_EQ(compare.code, 0) << compare.err;
     EXPECT_NE(compare.out.find("motor_angle"), std::string::npos) << compare.out;
     const auto j = readJson(dir / "processed" / "compare.json");
@@ -145,8 +131,8 @@ TEST(SessionCommands, SynthesizeFromARunThenProcessAndCompare) {
     EXPECT_LT(std::abs(j["signals"]["force_z"]["peak_difference"].get<double>()), 0.05);
     EXPECT_TRUE(fs::exists(dir / "processed" / "compare.csv"));
 
-    const CommandResult missing = handexo("compare --sim " + (dir / "nothing").string() +
-                                          " --session " + (dir / "processed").string());
+    const CommandResult missing = cli("compare --sim " + (dir / "nothing").string() +
+                                      " --session " + (dir / "processed").string());
     EXPECT_EQ(missing.code, 2);
     EXPECT_NE(missing.err.find("cannot open table file"), std::string::npos) << missing.err;
 }

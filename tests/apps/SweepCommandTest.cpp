@@ -5,9 +5,8 @@
 
 #include <chrono>
 #include <map>
-#include <thread>
-
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "CliTestSupport.h"
 
@@ -46,8 +45,8 @@ TEST(SweepCommand, KilledAndRestartedLosesNothingAndRepeatsNothing) {
     ASSERT_GE(pid, 0);
     if (pid == 0) {
         const std::string exe = HANDEXO_EXE;
-        execl(exe.c_str(), exe.c_str(), "sweep", sweep.c_str(), "--out", out.c_str(), "--jobs",
-              "1", "--quiet", static_cast<char*>(nullptr));
+        execl(exe.c_str(), exe.c_str(), "sweep", sweep.c_str(), "--out", out.c_str(), "--jobs", "1",
+              "--quiet", static_cast<char*>(nullptr));
         _exit(127);
     }
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
@@ -101,12 +100,11 @@ TEST(SweepCommand, ShardsMergeIntoTheSingleMachineSummary) {
         << partial.err;
     EXPECT_FALSE(fs::exists(dir / "partial/summary.csv"));
 
-    const CommandResult merged = runHandexo("merge" + shards + " --out " +
-                                                (dir / "merged").string(), dir);
+    const CommandResult merged =
+        runHandexo("merge" + shards + " --out " + (dir / "merged").string(), dir);
     ASSERT_EQ(merged.code, 0) << merged.err;
-    const CommandResult whole =
-        runHandexo("sweep " + sweep.string() + " --out " + (dir / "whole").string() + " --quiet",
-                   dir);
+    const CommandResult whole = runHandexo(
+        "sweep " + sweep.string() + " --out " + (dir / "whole").string() + " --quiet", dir);
     ASSERT_EQ(whole.code, 0) << whole.err;
     EXPECT_EQ(withoutTimes(readText(dir / "merged/summary.csv")),
               withoutTimes(readText(dir / "whole/summary.csv")));
@@ -124,8 +122,8 @@ TEST(SweepCommand, BadInputExitsWithTwo) {
                                     << modelFile("studies/paper_admittance.xml")
                                     << "\">\n<Axis parameter=\"controller.mass\" values=\"1\"/>\n"
                                        "</Sweep>\n</handexo>\n";
-    const CommandResult typo = runHandexo(
-        "sweep " + (dir / "typo.xml").string() + " --out " + (dir / "o2").string(), dir);
+    const CommandResult typo =
+        runHandexo("sweep " + (dir / "typo.xml").string() + " --out " + (dir / "o2").string(), dir);
     EXPECT_EQ(typo.code, 2);
     EXPECT_NE(typo.err.find("AdmittanceController has no attribute 'mass'"), std::string::npos)
         << typo.err;

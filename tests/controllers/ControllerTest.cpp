@@ -230,6 +230,5 @@ TEST(AdmittanceController, StateAttributesAreItsLawParameters) {
     EXPECT_EQ(handle.getParameter(s, "c"), 0.01);
     EXPECT_EQ(handle.getParameter(s, "kp"), 0.5);
     EXPECT_EQ(handle.getParameter(shared.initialState(), "m"), 0.01);  // its own state only
-    EXPECT_THROW(adm.applyStateAttributes(shared, *edited.find("motor"), s),
-                 std::invalid_argument);
+    EXPECT_THROW(adm.applyStateAttributes(shared, *edited.find("motor"), s), std::invalid_argument);
 }

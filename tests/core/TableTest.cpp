@@ -3,10 +3,9 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <sstream>
-
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "CoreTestUtil.h"
 #include "handexo/core/Table.h"
@@ -77,9 +76,23 @@ TEST(Table, ColumnsByName) {
 
 TEST(Table, NumbersAreWrittenAsPrintfsPercent15g) {
     // the files promise %.15g; the writer's faster formatting must give the same text
-    std::vector<double> values = {0.0, -0.0, 1.0, -1.5, 0.1, 1.0 / 3.0, 2.0 / 3.0, 1e-300, 1e300,
-                                  123456789012345678.0, 1e15, 1e16, 9.99999999999999e-5, 1e-5,
-                                  M_PI, -M_E * 1e-7, 0.000123456789012345};
+    std::vector<double> values = {0.0,
+                                  -0.0,
+                                  1.0,
+                                  -1.5,
+                                  0.1,
+                                  1.0 / 3.0,
+                                  2.0 / 3.0,
+                                  1e-300,
+                                  1e300,
+                                  123456789012345678.0,
+                                  1e15,
+                                  1e16,
+                                  9.99999999999999e-5,
+                                  1e-5,
+                                  M_PI,
+                                  -M_E * 1e-7,
+                                  0.000123456789012345};
     std::uint64_t x = 88172645463325252ull;  // xorshift: reproducible bit patterns
     for (int i = 0; i < 2000; ++i) {
         x ^= x << 13;

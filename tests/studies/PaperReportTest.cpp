@@ -33,8 +33,8 @@ std::vector<PaperCase> paperLike() {
     passive.id = "passive";
     passive.mode = "passive";
     passive.closingMeanTorque = 0;
-    passive.summary = {{"peak_ring_force_z", 1.449},    {"peak_ring_force_z_closing", 1.449},
-                       {"peak_motor_angle_deg", 13.8},  {"oscillating", false},
+    passive.summary = {{"peak_ring_force_z", 1.449},      {"peak_ring_force_z_closing", 1.449},
+                       {"peak_motor_angle_deg", 13.8},    {"oscillating", false},
                        {"mean_activation_flexors", 0.05}, {"mean_activation_extensors", 0.08}};
     return {passive,
             admittance(0.1, 0.1, 1.2),
@@ -60,8 +60,8 @@ TEST(PaperReport, ThePapersOwnNumbersAgreeEverywhere) {
 
 TEST(PaperReport, DisagreementsAreSaid) {
     auto cases = paperLike();
-    cases[3].summary["oscillating"] = false;        // m = 0.1, kp = 2 calm
-    cases[6].summary["peak_ring_force_z"] = 1.0;    // the best case is not the smallest
+    cases[3].summary["oscillating"] = false;      // m = 0.1, kp = 2 calm
+    cases[6].summary["peak_ring_force_z"] = 1.0;  // the best case is not the smallest
     const auto claims = comparePaper(cases);
     int disagree = 0;
     std::string which;
@@ -75,7 +75,9 @@ TEST(PaperReport, DisagreementsAreSaid) {
     EXPECT_NE(md.find("- m = 0.1, kp = 2 oscillates: the paper says yes, we get no."),
               std::string::npos)
         << md;
-    EXPECT_NE(md.find("smallest of our calm cases: m0.100000_kp2.000000 at 0.700 N"), std::string::npos) << md;
+    EXPECT_NE(md.find("smallest of our calm cases: m0.100000_kp2.000000 at 0.700 N"),
+              std::string::npos)
+        << md;
 }
 
 TEST(PaperReport, NamesACaseItNeeds) {

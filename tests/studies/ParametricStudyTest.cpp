@@ -17,7 +17,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string models(const std::string& name) { return std::string(HANDEXO_MODELS_DIR) + "/" + name; }
+std::string models(const std::string& name) {
+    return std::string(HANDEXO_MODELS_DIR) + "/" + name;
+}
 
 fs::path scratch(const std::string& name) {
     const fs::path p = fs::temp_directory_path() / "handexo_sweep_test" / name;
@@ -32,7 +34,9 @@ SweepPlan shortPlan(const fs::path& dir) {
         "<Sweep name=\"short\" study=\"" + models("studies/paper_admittance.xml") +
         "\">\n"
         "  <Set parameter=\"study.duration\" value=\"0.06\"/>\n"
-        "  <Case name=\"passive\" study=\"" + models("studies/paper_passive.xml") + "\"/>\n"
+        "  <Case name=\"passive\" study=\"" +
+        models("studies/paper_passive.xml") +
+        "\"/>\n"
         "  <Case name=\"sampled\" set=\"controller.sample_rate=155\"/>\n"
         "  <Case name=\"bad\" set=\"controller.m=-1\"/>\n"
         "  <Case name=\"ipopt\" set=\"load_sharing.solver=ipopt; load_sharing.p=3\"/>\n"
@@ -48,36 +52,6 @@ std::string text(const fs::path& p) {
     std::stringstream s;
     s << std::ifstream(p).rdbuf();
     return s.str();
-}
-
-// summary.csv without its columns of times, which differ from run to run
-std::string withoutTimes(const std::string& csv) {
-    std::vector<std::vector<std::string>> rows;
-    std::stringstream in(csv);
-    std::vector<bool> keep;
-    std::string out;
-    for (std::string line; std::getline(in, line);) {
-        std::vector<std::string> fields;
-        std::string field;
-        bool quoted = false;
-        for (char c : line) {
-            if (c == '"') quoted = !quoted;
-            if (c == ',' && !quoted) {
-                fields.push_back(field);
-                field.clear();
-            } else {
-                field += c;
-            }
-        }
-        fields.push_back(field);
-        if (keep.empty())
-            for (const auto& f : fields)
-                keep.push_back(f.rfind("timing.", 0) != 0 && f != "wall_time_s");
-        for (std::size_t i = 0; i < fields.size(); ++i)
-            if (i < keep.size() && keep[i]) out += fields[i] + ",";
-        out += "\n";
-    }
-    return out;
 }
 
 // the run `handexo run STUDY --set ...` would make of a case
@@ -132,8 +106,8 @@ TEST(ParametricStudy, ThreadsGiveWhatOneWorkerGives) {
     two.jobs = 2;
     study.run((dir / "one").string(), one);
     study.run((dir / "two").string(), two);
-    EXPECT_EQ(withoutTimes(text(dir / "one/summary.csv")),
-              withoutTimes(text(dir / "two/summary.csv")));
+    EXPECT_EQ(test::withoutTimes(text(dir / "one/summary.csv")),
+              test::withoutTimes(text(dir / "two/summary.csv")));
     for (const SweepCase& c : plan.cases)
         if (c.id != "bad")
             EXPECT_TRUE(text(caseDir((dir / "one").string(), c) + "/timeseries.csv") ==
@@ -156,7 +130,7 @@ TEST(ParametricStudy, ARerunRepeatsNothingAndRedoesWhatWasLost) {
     EXPECT_EQ(again.progress.skipped, 6);  // failed "bad" included: failures are complete
     EXPECT_EQ(again.progress.done, 8);
     EXPECT_EQ(fs::last_write_time(caseDir(out, plan.cases[0]) + "/summary.json"), untouched);
-    EXPECT_EQ(withoutTimes(text(dir / "out/summary.csv")), withoutTimes(before));
+    EXPECT_EQ(test::withoutTimes(text(dir / "out/summary.csv")), test::withoutTimes(before));
     // asked to, it retries the failure (which fails again) and nothing else
     SweepOptions retry;
     retry.retryFailed = true;
@@ -180,13 +154,13 @@ TEST(ParametricStudy, ShardsMergedGiveTheUnshardedSummary) {
     std::vector<std::size_t> all(plan.cases.size());
     for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
     EXPECT_EQ(writeSweepSummary(plan, all, shards, (dir / "merged.csv").string()), 1);  // "bad"
-    EXPECT_EQ(withoutTimes(text(dir / "merged.csv")), withoutTimes(text(dir / "all/summary.csv")));
+    EXPECT_EQ(test::withoutTimes(text(dir / "merged.csv")),
+              test::withoutTimes(text(dir / "all/summary.csv")));
 }
 
 TEST(ParametricStudy, RejectsParametersItsStudiesDoNotHave) {
     const fs::path dir = scratch("unknown");
-    for (const auto& [parameter, expected] :
-         std::vector<std::pair<std::string, std::string>>{
+    for (const auto& [parameter, expected] : std::vector<std::pair<std::string, std::string>>{
              {"controler.kp", "has no component 'controler'; did you mean 'controller'?"},
              {"controller.kq", "AdmittanceController has no attribute 'kq'; did you mean 'kp'?"}}) {
         const fs::path file = dir / "bad.xml";

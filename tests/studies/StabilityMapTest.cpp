@@ -21,7 +21,9 @@ struct Grid {
     SweepPlan plan;
     std::string dir;
     Grid() {
-        dir = (fs::temp_directory_path() / "handexo_stability_test").string();
+        // a folder per test: ctest runs them in parallel processes
+        const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+        dir = (fs::temp_directory_path() / "handexo_stability_test" / test).string();
         fs::remove_all(dir);
         plan.name = "grid";
         plan.parameters = {"controller.kp", "controller.m"};
@@ -45,12 +47,13 @@ struct Grid {
                 if (kp == 4 && m == 0.001)
                     writeFileAtomically(folder + "/failed.json", R"({"message": "diverged"})");
                 else
-                    writeFileAtomically(folder + "/summary.json",
-                                        nlohmann::json{{"peak_ring_force_z", force},
-                                                       {"peak_ring_force_z_closing", force / 2},
-                                                       {"oscillation_index", oscillating ? 0.5 : 0.05},
-                                                       {"oscillating", oscillating}}
-                                            .dump());
+                    writeFileAtomically(
+                        folder + "/summary.json",
+                        nlohmann::json{{"peak_ring_force_z", force},
+                                       {"peak_ring_force_z_closing", force / 2},
+                                       {"oscillation_index", oscillating ? 0.5 : 0.05},
+                                       {"oscillating", oscillating}}
+                            .dump());
                 plan.cases.push_back(c);
             }
     }

@@ -1,8 +1,7 @@
-#include "handexo/studies/StudySettings.h"
-
 #include <gtest/gtest.h>
 
 #include "StudyTestUtil.h"
+#include "handexo/studies/StudySettings.h"
 
 using namespace handexo;
 
@@ -13,8 +12,9 @@ TEST(StudySettings, RejectsAReportIntervalOrStepLongerThanItCan) {
         "<Study name=\"other\" report_interval=\"0.001\" fixed_step=\"0.01\"/>");
     const std::string message =
         test::inputErrorOf([&] { Model m(readModelString(xml, r, "s.xml"), r); });
-    EXPECT_NE(message.find("s.xml:2: error: Study 'study': report_interval must not exceed duration"),
-              std::string::npos)
+    EXPECT_NE(
+        message.find("s.xml:2: error: Study 'study': report_interval must not exceed duration"),
+        std::string::npos)
         << message;
     EXPECT_NE(message.find("s.xml:3: error: Study 'other': fixed_step must not exceed "
                            "report_interval"),

@@ -65,9 +65,10 @@ TEST(SweepPlan, ZipGoesTogetherAndNeedsEqualLengths) {
     EXPECT_EQ(ids(p), (std::vector<std::string>{"controller.kp=1,controller.m=0.1",
                                                 "controller.kp=2,controller.m=0.2"}));
     const std::string message = test::inputErrorOf([] {
-        plan("<Sweep name=\"z\" study=\"st.xml\" combine=\"zip\">\n"
-             "  <Axis parameter=\"controller.kp\" values=\"1 2\"/>\n"
-             "  <Axis parameter=\"controller.m\" values=\"0.1\"/>\n</Sweep>");
+        plan(
+            "<Sweep name=\"z\" study=\"st.xml\" combine=\"zip\">\n"
+            "  <Axis parameter=\"controller.kp\" values=\"1 2\"/>\n"
+            "  <Axis parameter=\"controller.m\" values=\"0.1\"/>\n</Sweep>");
     });
     EXPECT_EQ(message.rfind("/data/s.xml:4: error: Sweep 'z': zipped axes need equal lengths", 0),
               0u)
@@ -92,29 +93,34 @@ TEST(SweepPlan, ExplicitCasesComeFirstWithTheCommonSettings) {
 
 TEST(SweepPlan, RejectsDuplicateIdsAndMalformedSettings) {
     EXPECT_NE(test::inputErrorOf([] {
-                  plan("<Sweep name=\"d\" study=\"a.xml\">\n<Case name=\"x\"/>\n"
-                       "<Case name=\"x\" set=\"c.m=1\"/>\n</Sweep>");
+                  plan(
+                      "<Sweep name=\"d\" study=\"a.xml\">\n<Case name=\"x\"/>\n"
+                      "<Case name=\"x\" set=\"c.m=1\"/>\n</Sweep>");
               }).find("/data/s.xml:4: error: Sweep 'd': two cases have the id 'x'"),
               std::string::npos);
     EXPECT_NE(test::inputErrorOf([] {
                   plan("<Sweep name=\"d\" study=\"a.xml\">\n<Case set=\"kp=1\"/>\n</Sweep>");
               }).find("expected COMPONENT.ATTRIBUTE=VALUE"),
               std::string::npos);
-    EXPECT_NE(test::inputErrorOf([] {
-                  plan("<Sweep name=\"d\" study=\"a.xml\">\n<Axis parameter=\"kp\" "
-                       "values=\"1\"/>\n</Sweep>");
-              }).find("/data/s.xml:3: error: Sweep 'd': parameter 'kp': expected COMPONENT.ATTRIBUTE"),
-              std::string::npos)
+    EXPECT_NE(
+        test::inputErrorOf([] {
+            plan(
+                "<Sweep name=\"d\" study=\"a.xml\">\n<Axis parameter=\"kp\" "
+                "values=\"1\"/>\n</Sweep>");
+        }).find("/data/s.xml:3: error: Sweep 'd': parameter 'kp': expected COMPONENT.ATTRIBUTE"),
+        std::string::npos)
         << test::inputErrorOf([] {
-               plan("<Sweep name=\"d\" study=\"a.xml\">\n<Axis parameter=\"kp\" "
-                    "values=\"1\"/>\n</Sweep>");
+               plan(
+                   "<Sweep name=\"d\" study=\"a.xml\">\n<Axis parameter=\"kp\" "
+                   "values=\"1\"/>\n</Sweep>");
            });
 }
 
 TEST(SweepPlan, ShardsAreDisjointAndCoverThePlan) {
-    const SweepPlan p = plan("<Sweep name=\"g\" study=\"st.xml\">\n"
-                             "<Axis parameter=\"c.a\" from=\"1\" to=\"10\" count=\"10\"/>\n"
-                             "<Axis parameter=\"c.b\" values=\"1 2 3\"/>\n</Sweep>");
+    const SweepPlan p = plan(
+        "<Sweep name=\"g\" study=\"st.xml\">\n"
+        "<Axis parameter=\"c.a\" from=\"1\" to=\"10\" count=\"10\"/>\n"
+        "<Axis parameter=\"c.b\" values=\"1 2 3\"/>\n</Sweep>");
     std::multiset<std::size_t> seen;
     for (int k = 1; k <= 4; ++k)
         for (std::size_t i : p.shard(k, 4)) seen.insert(i);
@@ -126,9 +132,10 @@ TEST(SweepPlan, ShardsAreDisjointAndCoverThePlan) {
 }
 
 TEST(SweepPlan, JsonRoundTripGivesTheSamePlan) {
-    const SweepPlan p = plan("<Sweep name=\"e\" study=\"adm.xml\">\n"
-                             "<Set parameter=\"study.duration\" value=\"0.5\"/>\n"
-                             "<Case name=\"passive\" study=\"passive.xml\"/>\n"
-                             "<Axis parameter=\"c.b\" values=\"1 2 3\"/>\n</Sweep>");
+    const SweepPlan p = plan(
+        "<Sweep name=\"e\" study=\"adm.xml\">\n"
+        "<Set parameter=\"study.duration\" value=\"0.5\"/>\n"
+        "<Case name=\"passive\" study=\"passive.xml\"/>\n"
+        "<Axis parameter=\"c.b\" values=\"1 2 3\"/>\n</Sweep>");
     EXPECT_TRUE(SweepPlan::fromJson(p.toJson()) == p);
 }

@@ -96,23 +96,13 @@ public:
     const S& spec() const { return m_spec; }
     const ControllerFields& fields() const override { return m_spec; }
 
-private:
-    const S& specOfMyType(const ComponentSpec& spec) const {
-        const auto* s = dynamic_cast<const S*>(&spec);
-        if (!s)
-            throw std::invalid_argument(typeName() + " '" + name() + "': given a " +
-                                        spec.typeName() + " spec");
-        return *s;
-    }
-
-public:
     const ControlLaw& law() const override { return m_law; }
     std::vector<double> parameters() const override { return m_spec.parameters(); }
     /// the law's parameters, by their attribute names (S::parameterAttributes())
     std::vector<std::string> stateAttributes() const override { return S::parameterAttributes(); }
     void applyStateAttributes(const Model& model, const ComponentSpec& spec,
                               SimTK::State& state) const override {
-        setParameters(model, state, specOfMyType(spec).parameters());
+        setParameters(model, state, specAs<S>(*this, spec).parameters());
     }
 
 private:

@@ -82,19 +82,20 @@ public:
     const ComponentSpec& baseSpec() const override { return m_spec; }
     const Spec& spec() const { return m_spec; }
 
-protected:
-    /// `spec` as this component's spec type (for applyStateAttributes); invalid_argument if not.
-    const Spec& specOfMyType(const ComponentSpec& spec) const {
-        const auto* s = dynamic_cast<const Spec*>(&spec);
-        if (!s)
-            throw std::invalid_argument(typeName() + " '" + name() + "': given a " +
-                                        spec.typeName() + " spec");
-        return *s;
-    }
-
 private:
     Spec m_spec;
 };
+
+/// `spec` as spec type S, for `component`'s applyStateAttributes; std::invalid_argument naming
+/// the component when it is a spec of another type.
+template <class S>
+const S& specAs(const Component& component, const ComponentSpec& spec) {
+    const auto* s = dynamic_cast<const S*>(&spec);
+    if (!s)
+        throw std::invalid_argument(component.typeName() + " '" + component.name() + "': given a " +
+                                    spec.typeName() + " spec");
+    return *s;
+}
 
 /// What connect() may look up: the other components of the model, by name.
 class ConnectContext {

@@ -15,9 +15,9 @@
 /// applies its latest solved force to the system: after each frame its tension in the State ramps
 /// linearly from its present value to the solved a * fmax over the next report interval (a
 /// first-order hold, one frame late). The tension is thus continuous in time and the integrator
-/// never restarts, which keeps an implicit integrator's step size and order. The torques that tension already exerts on the prescribed coordinates are added
-/// back to the ID torques before load sharing, so the muscles balance the whole demand and the
-/// held force is not counted twice.
+/// never restarts, which keeps an implicit integrator's step size and order. The torques that
+/// tension already exerts on the prescribed coordinates are added back to the ID torques before
+/// load sharing, so the muscles balance the whole demand and the held force is not counted twice.
 
 #include <functional>
 #include <memory>

@@ -19,7 +19,7 @@ namespace handexo {
 /// One case of the paper sweep, as its folder holds it.
 struct PaperCase {
     std::string id;
-    std::string mode;  ///< passive | admittance
+    std::string mode;                             ///< passive | admittance
     double m = NAN, c = NAN, kp = NAN, kd = NAN;  ///< NaN for the passive case
     nlohmann::json summary;
     /// time mean of the motor torque while the MCP flexes, N*m (+ drives flexion); the run

@@ -28,19 +28,19 @@ namespace handexo {
 class Registry;
 
 struct SweepProgress {
-    int total = 0;      ///< cases this run is responsible for
-    int done = 0;       ///< finished this run or before (skipped)
-    int failed = 0;     ///< of done
-    int skipped = 0;    ///< of done: complete before this run
+    int total = 0;    ///< cases this run is responsible for
+    int done = 0;     ///< finished this run or before (skipped)
+    int failed = 0;   ///< of done
+    int skipped = 0;  ///< of done: complete before this run
     double elapsedSeconds = 0;
     double remainingSeconds = 0;  ///< estimate from this run's cases so far (< 0: unknown)
 };
 
 struct SweepOptions {
-    int jobs = 0;                  ///< worker threads; 0: the machine's cores
-    int shard = 1, shards = 1;     ///< run shard K of N of the plan (SweepPlan::shard)
-    bool retryFailed = false;      ///< rerun cases recorded as failed
-    bool writeSto = false;         ///< also each case's timeseries.sto
+    int jobs = 0;               ///< worker threads; 0: the machine's cores
+    int shard = 1, shards = 1;  ///< run shard K of N of the plan (SweepPlan::shard)
+    bool retryFailed = false;   ///< rerun cases recorded as failed
+    bool writeSto = false;      ///< also each case's timeseries.sto
     /// called after each case, from the finishing worker (serialized)
     std::function<void(const SweepProgress&)> progress;
 };

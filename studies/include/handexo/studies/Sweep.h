@@ -40,9 +40,9 @@ struct SweepSetSpec : Record {
 /// `<Axis parameter="..." values="..."/>` or `<Axis parameter="..." from to count scale/>`
 struct SweepAxisSpec : Record {
     std::string parameter;
-    std::string values;           ///< an explicit list (or empty, for a range)
-    double from = 0, to = 0;      ///< range ends, in the parameter's unit
-    int count = 0;                ///< range points (ends included)
+    std::string values;            ///< an explicit list (or empty, for a range)
+    double from = 0, to = 0;       ///< range ends, in the parameter's unit
+    int count = 0;                 ///< range points (ends included)
     std::string scale = "linear";  ///< linear | log
 };
 

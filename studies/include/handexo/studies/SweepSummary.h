@@ -27,8 +27,8 @@ nlohmann::json caseRecord(const SweepCase& c);
 struct CaseOutcome {
     enum class Status { Missing, Done, Failed };
     Status status = Status::Missing;
-    std::string message;      ///< Failed: why
-    nlohmann::json summary;   ///< Done: its summary.json
+    std::string message;     ///< Failed: why
+    nlohmann::json summary;  ///< Done: its summary.json
 };
 /// The outcome of case `c` in sweep folder `dir` (Missing when absent, incomplete or stale).
 CaseOutcome readCaseOutcome(const std::string& dir, const SweepCase& c);
