@@ -108,11 +108,12 @@ TEST(ParametricStudy, ThreadsGiveWhatOneWorkerGives) {
     study.run((dir / "two").string(), two);
     EXPECT_EQ(test::withoutTimes(text(dir / "one/summary.csv")),
               test::withoutTimes(text(dir / "two/summary.csv")));
-    for (const SweepCase& c : plan.cases)
-        if (c.id != "bad")
-            EXPECT_TRUE(text(caseDir((dir / "one").string(), c) + "/timeseries.csv") ==
-                        text(caseDir((dir / "two").string(), c) + "/timeseries.csv"))
-                << c.id;
+    for (const SweepCase& c : plan.cases) {
+        if (c.id == "bad") continue;
+        EXPECT_TRUE(text(caseDir((dir / "one").string(), c) + "/timeseries.csv") ==
+                    text(caseDir((dir / "two").string(), c) + "/timeseries.csv"))
+            << c.id;
+    }
 }
 
 TEST(ParametricStudy, ARerunRepeatsNothingAndRedoesWhatWasLost) {
