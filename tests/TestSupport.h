@@ -1,6 +1,8 @@
 #pragma once
 // What every test suite shares: small inline models and the text of an expected InputError.
 
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -12,6 +14,15 @@ namespace handexo::test {
 /// Wraps component elements in a version-1 root; line 2 is the first element.
 inline std::string modelXml(const std::string& elements) {
     return "<handexo version=\"1\">\n" + elements + "\n</handexo>\n";
+}
+
+/// Writes `text` to TMP/`folder`/`name` (folders created) and returns the path.
+inline std::string writeTempFile(const std::string& folder, const std::string& name,
+                                 const std::string& text) {
+    const auto p = std::filesystem::temp_directory_path() / folder / name;
+    std::filesystem::create_directories(p.parent_path());
+    std::ofstream(p) << text;
+    return p.string();
 }
 
 /// The message of the InputError that `f` throws ("" if it throws none).

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "handexo/core/AtomicFile.h"
+#include "handexo/signal/Figures.h"
 
 namespace handexo::cli {
 
@@ -96,17 +97,13 @@ std::string activationFigure(const std::string& name) {
            quoted(name + ".png") + "\n" + body + svg(name, 900, 450) + body + "unset output\n";
 }
 
-}  // namespace
-
-// runs gnuplot on DIR/NAME.gp; a problem for the list, or ""
-static std::string runGnuplot(const std::string& dir, const std::string& name) {
-    const std::string command =
-        "cd '" + dir + "' && gnuplot '" + name + ".gp' 2>'" + name + ".gnuplot.log' >/dev/null";
-    if (std::system(command.c_str()) != 0)
-        return name + ": gnuplot failed or is missing (see " + dir + "/" + name + ".gnuplot.log)";
-    std::filesystem::remove(dir + "/" + name + ".gnuplot.log");
-    return "";
+// gnuplot on DIR/NAME.gp: "" when it drew, else the problem, named
+std::string gnuplot(const std::string& dir, const std::string& name) {
+    std::string why;
+    return signal::runGnuplot(dir, name, why) ? "" : name + ": " + why;
 }
+
+}  // namespace
 
 std::vector<std::string> drawStabilityMap(
     const std::string& dir, const std::string& map,
@@ -144,7 +141,7 @@ std::vector<std::string> drawStabilityMap(
         name + ".svg'\n" + body.str() + "unset output\n";
     writeFileAtomically(dir + "/" + name + ".gp", script);
     std::vector<std::string> problems;
-    if (auto p = runGnuplot(dir, name); !p.empty()) problems.push_back(p);
+    if (auto p = gnuplot(dir, name); !p.empty()) problems.push_back(p);
     return problems;
 }
 
@@ -199,7 +196,7 @@ std::vector<std::string> drawPaperFigures(const std::string& dir) {
     std::vector<std::thread> runs;
     for (std::size_t i = 0; i < scripts.size(); ++i) {
         writeFileAtomically(figures + "/" + scripts[i].first + ".gp", scripts[i].second);
-        runs.emplace_back([&, i] { results[i] = runGnuplot(figures, scripts[i].first); });
+        runs.emplace_back([&, i] { results[i] = gnuplot(figures, scripts[i].first); });
     }
     for (auto& t : runs) t.join();
     for (const auto& r : results)

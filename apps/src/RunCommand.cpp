@@ -9,6 +9,7 @@
 #include "handexo/core/XmlModel.h"
 #include "handexo/studies/HybridStudy.h"
 #include "handexo/studies/RunFiles.h"
+#include "handexo/studies/SweepPlan.h"
 
 namespace handexo::cli {
 
@@ -16,19 +17,9 @@ namespace {
 
 // --set COMPONENT.ATTRIBUTE=VALUE edits, applied to the specs before the model is built
 void applySettings(ModelSpec& spec, const std::vector<std::string>& settings) {
-    for (const auto& setting : settings) {
-        const auto eq = setting.find('='), dot = setting.find('.');
-        if (eq == std::string::npos || dot == std::string::npos || dot > eq)
-            throw InputError("--set '" + setting + "': expected COMPONENT.ATTRIBUTE=VALUE");
-        const std::string component = setting.substr(0, dot);
-        ComponentSpec* target = spec.upd(component);
-        if (!target) {
-            const std::string guess = closestName(component, spec.names());
-            throw InputError("--set '" + setting + "': the study has no component '" + component +
-                             "'" + (guess.empty() ? "" : "; did you mean '" + guess + "'?"));
-        }
-        setAttribute(registry(), *target, setting.substr(dot + 1, eq - dot - 1),
-                     setting.substr(eq + 1));
+    for (const auto& text : settings) {
+        const std::string what = "--set '" + text + "'";
+        applySweepSetting(registry(), spec, parseSweepSetting(text, what), what);
     }
 }
 

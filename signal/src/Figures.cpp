@@ -59,20 +59,23 @@ std::string figureScript(const Figure& f) {
     return out.str();
 }
 
-bool drawFigure(const Figure& figure, const std::string& dir, std::string& why) {
-    writeFileAtomically(dir + "/" + figure.name + ".gp", figureScript(figure));
-    const std::string command = "cd '" + dir + "' && gnuplot '" + figure.name +
-                                ".gp' >/dev/null 2>" + figure.name + ".gnuplot.log";
-    const int status = std::system(command.c_str());
-    const std::string log = dir + "/" + figure.name + ".gnuplot.log";
-    if (status != 0) {
-        why = "gnuplot failed or is missing (see " + log + "); the script is " + dir + "/" +
-              figure.name + ".gp";
+bool runGnuplot(const std::string& dir, const std::string& name, std::string& why) {
+    const std::string log = dir + "/" + name + ".gnuplot.log";
+    const std::string command =
+        "cd '" + dir + "' && gnuplot '" + name + ".gp' >/dev/null 2>'" + name + ".gnuplot.log'";
+    if (std::system(command.c_str()) != 0) {
+        why = "gnuplot failed or is missing (see " + log + "); the script is " + dir + "/" + name +
+              ".gp";
         return false;
     }
     std::error_code ec;
     std::filesystem::remove(log, ec);
     return true;
+}
+
+bool drawFigure(const Figure& figure, const std::string& dir, std::string& why) {
+    writeFileAtomically(dir + "/" + figure.name + ".gp", figureScript(figure));
+    return runGnuplot(dir, figure.name, why);
 }
 
 }  // namespace handexo::signal

@@ -88,31 +88,13 @@ std::vector<PaperCase> readPaperCases(const SweepPlan& plan, const std::string& 
 }
 
 void writePaperSummary(const std::vector<PaperCase>& cases, const std::string& path) {
-    std::set<std::string> keys;
-    std::vector<std::map<std::string, std::string>> values;
+    std::vector<std::vector<std::string>> rows;
+    std::vector<nlohmann::json> summaries;
     for (const auto& c : cases) {
-        std::vector<std::pair<std::string, std::string>> flat;
-        flattenSummary(c.summary, "", flat);
-        values.emplace_back(flat.begin(), flat.end());
-        for (const auto& kv : flat) keys.insert(kv.first);
+        rows.push_back({c.id, c.mode, number(c.m), number(c.c), number(c.kp), number(c.kd)});
+        summaries.push_back(c.summary);
     }
-    std::ostringstream out;
-    out << "case,mode,m,c,kp,kd";
-    for (const auto& k : keys) out << ',' << k;
-    out << '\n';
-    for (std::size_t i = 0; i < cases.size(); ++i) {
-        const PaperCase& c = cases[i];
-        out << c.id << ',' << c.mode << ',' << number(c.m) << ',' << number(c.c) << ','
-            << number(c.kp) << ',' << number(c.kd);
-        for (const auto& k : keys) {
-            const auto it = values[i].find(k);
-            std::string v = it == values[i].end() ? "" : it->second;
-            if (v.find_first_of(",\"") != std::string::npos) v = "\"" + v + "\"";
-            out << ',' << v;
-        }
-        out << '\n';
-    }
-    writeFileAtomically(path, out.str());
+    writeFileAtomically(path, summaryCsv({"case", "mode", "m", "c", "kp", "kd"}, rows, summaries));
 }
 
 std::vector<PaperClaim> comparePaper(const std::vector<PaperCase>& cases) {

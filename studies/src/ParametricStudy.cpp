@@ -104,7 +104,7 @@ struct ParametricStudy::Impl {
             try {
                 ModelSpec spec = studies.at(c.study);
                 for (const SweepSetting* s : rebuild)
-                    setAttribute(registry, *spec.upd(s->component), s->attribute, s->value);
+                    applySweepSetting(registry, spec, *s, "setting " + s->text());
                 b->model = std::make_shared<const Model>(std::move(spec), registry);
             } catch (const std::exception& e) {
                 b->error = e.what();
@@ -119,7 +119,7 @@ struct ParametricStudy::Impl {
         ModelSpec edited = studies.at(c.study);
         for (const auto& s : c.settings) {
             try {
-                setAttribute(registry, *edited.upd(s.component), s.attribute, s.value);
+                applySweepSetting(registry, edited, s, "setting " + s.text());
             } catch (const InputError& e) {
                 throw InputError("setting " + s.text() + ": " + e.what());
             }

@@ -86,6 +86,17 @@ SweepSetting parseSweepSetting(const std::string& text, const std::string& what)
     throw InputError(what + ": '" + text + "': expected COMPONENT.ATTRIBUTE=VALUE");
 }
 
+void applySweepSetting(const Registry& registry, ModelSpec& spec, const SweepSetting& setting,
+                       const std::string& what) {
+    ComponentSpec* target = spec.upd(setting.component);
+    if (!target) {
+        const std::string guess = closestName(setting.component, spec.names());
+        throw InputError(what + ": the study has no component '" + setting.component + "'" +
+                         (guess.empty() ? "" : "; did you mean '" + guess + "'?"));
+    }
+    setAttribute(registry, *target, setting.attribute, setting.value);
+}
+
 SweepPlan planSweep(const SweepSpec& spec, const std::string& sourceFile) {
     namespace fs = std::filesystem;
     SweepPlan plan;

@@ -30,14 +30,14 @@ std::string number(double v) {
     return buffer;
 }
 
+}  // namespace
+
 std::string csvField(const std::string& text) {
     if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
     std::string quoted = "\"";
     for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
     return quoted + "\"";
 }
-
-}  // namespace
 
 std::string caseDir(const std::string& dir, const SweepCase& c) {
     return dir + "/cases/" + c.id;
@@ -98,53 +98,60 @@ void flattenSummary(const nlohmann::json& j, const std::string& prefix,
     }
 }
 
-int writeSweepSummary(const SweepPlan& plan, const std::vector<std::size_t>& cases,
-                      const std::vector<std::string>& dirs, const std::string& path) {
-    struct Row {
-        const SweepCase* c;
-        CaseOutcome outcome;
-        std::map<std::string, std::string> values;
-    };
-    std::vector<Row> rows;
+std::string summaryCsv(const std::vector<std::string>& leading,
+                       const std::vector<std::vector<std::string>>& leadingValues,
+                       const std::vector<nlohmann::json>& summaries) {
+    std::vector<std::map<std::string, std::string>> values;
     std::set<std::string> keys;
-    int incomplete = 0;
-    for (std::size_t i : cases) {
-        Row row{&plan.cases.at(i), {}, {}};
-        for (const auto& dir : dirs) {
-            row.outcome = readCaseOutcome(dir, *row.c);
-            if (row.outcome.status != CaseOutcome::Status::Missing) break;
-        }
-        if (row.outcome.status != CaseOutcome::Status::Done) ++incomplete;
+    for (const auto& summary : summaries) {
         std::vector<std::pair<std::string, std::string>> flat;
-        flattenSummary(row.outcome.summary, "", flat);
-        for (auto& [k, v] : flat) {
-            keys.insert(k);
-            row.values[k] = std::move(v);
-        }
-        rows.push_back(std::move(row));
+        flattenSummary(summary, "", flat);
+        for (const auto& kv : flat) keys.insert(kv.first);
+        values.emplace_back(flat.begin(), flat.end());
     }
     std::ostringstream out;
-    out << "case,status,message,study";
-    for (const auto& p : plan.parameters) out << ',' << csvField(p);
+    for (std::size_t c = 0; c < leading.size(); ++c) out << (c ? "," : "") << csvField(leading[c]);
     for (const auto& k : keys) out << ',' << csvField(k);
     out << '\n';
-    for (const Row& row : rows) {
-        out << csvField(row.c->id) << ',' << toString(row.outcome.status) << ','
-            << csvField(row.outcome.message) << ','
-            << csvField(std::filesystem::path(row.c->study).filename().string());
-        for (const auto& p : plan.parameters) {
-            std::string value;  // the last setting of p wins, as when applied in order
-            for (const auto& s : row.c->settings)
-                if (s.parameter() == p) value = s.value;
-            out << ',' << csvField(value);
-        }
+    for (std::size_t r = 0; r < summaries.size(); ++r) {
+        for (std::size_t c = 0; c < leading.size(); ++c)
+            out << (c ? "," : "") << csvField(leadingValues[r][c]);
         for (const auto& k : keys) {
-            const auto it = row.values.find(k);
-            out << ',' << (it == row.values.end() ? "" : csvField(it->second));
+            const auto it = values[r].find(k);
+            out << ',' << (it == values[r].end() ? "" : csvField(it->second));
         }
         out << '\n';
     }
-    writeFileAtomically(path, out.str());
+    return out.str();
+}
+
+int writeSweepSummary(const SweepPlan& plan, const std::vector<std::size_t>& cases,
+                      const std::vector<std::string>& dirs, const std::string& path) {
+    std::vector<std::string> leading = {"case", "status", "message", "study"};
+    leading.insert(leading.end(), plan.parameters.begin(), plan.parameters.end());
+    std::vector<std::vector<std::string>> rows;
+    std::vector<nlohmann::json> summaries;
+    int incomplete = 0;
+    for (std::size_t i : cases) {
+        const SweepCase& c = plan.cases.at(i);
+        CaseOutcome outcome;
+        for (const auto& dir : dirs) {
+            outcome = readCaseOutcome(dir, c);
+            if (outcome.status != CaseOutcome::Status::Missing) break;
+        }
+        if (outcome.status != CaseOutcome::Status::Done) ++incomplete;
+        std::vector<std::string> row = {c.id, toString(outcome.status), outcome.message,
+                                        std::filesystem::path(c.study).filename().string()};
+        for (const auto& p : plan.parameters) {
+            std::string value;  // the last setting of p wins, as when applied in order
+            for (const auto& s : c.settings)
+                if (s.parameter() == p) value = s.value;
+            row.push_back(value);
+        }
+        rows.push_back(std::move(row));
+        summaries.push_back(std::move(outcome.summary));
+    }
+    writeFileAtomically(path, summaryCsv(leading, rows, summaries));
     return incomplete;
 }
 

@@ -29,10 +29,7 @@ std::string model(const std::string& name) {
 }
 
 fs::path writeModel(const std::string& name, const std::string& text) {
-    const fs::path p = fs::temp_directory_path() / "handexo_cli_test" / name;
-    fs::create_directories(p.parent_path());
-    std::ofstream(p) << text;
-    return p;
+    return handexo::test::writeTempFile("handexo_cli_test", name, text);
 }
 
 }  // namespace

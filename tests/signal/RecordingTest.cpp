@@ -14,10 +14,7 @@ using namespace handexo::signal;
 namespace {
 
 std::string writeFile(const std::string& name, const std::string& text) {
-    const auto p = std::filesystem::temp_directory_path() / "handexo_signal_test" / name;
-    std::filesystem::create_directories(p.parent_path());
-    std::ofstream(p) << text;
-    return p.string();
+    return test::writeTempFile("handexo_signal_test", name, text);
 }
 
 }  // namespace

@@ -43,6 +43,11 @@ struct Figure {
 /// The gnuplot script drawing `figure` (run from its folder).
 std::string figureScript(const Figure& figure);
 
+/// Runs gnuplot on DIR/NAME.gp in DIR (its output goes where the script says); false, with the
+/// reason in `why`, when gnuplot is missing or fails (its messages are left in
+/// DIR/NAME.gnuplot.log).
+bool runGnuplot(const std::string& dir, const std::string& name, std::string& why);
+
 /// Writes DIR/NAME.gp and runs gnuplot on it there; returns false (with the reason in `why`)
 /// when gnuplot is missing or fails, leaving the script for later.
 bool drawFigure(const Figure& figure, const std::string& dir, std::string& why);

@@ -8,6 +8,7 @@
 
 namespace handexo {
 
+class ModelSpec;
 class Registry;
 struct SweepSpec;
 
@@ -59,5 +60,11 @@ SweepPlan readSweepFile(const std::string& path, const Registry& registry);
 
 /// "COMPONENT.ATTRIBUTE=VALUE" -> its parts; InputError naming `what` when malformed.
 SweepSetting parseSweepSetting(const std::string& text, const std::string& what);
+
+/// Sets `setting` in `spec` (setAttribute: NAME_deg accepted, bounds checked). InputError naming
+/// `what` and the closest component name when `spec` has no such component; setAttribute's own
+/// InputError (the component's file:line) for a bad attribute or value.
+void applySweepSetting(const Registry& registry, ModelSpec& spec, const SweepSetting& setting,
+                       const std::string& what);
 
 }  // namespace handexo

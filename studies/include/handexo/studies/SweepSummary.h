@@ -43,6 +43,15 @@ std::string toString(CaseOutcome::Status s);
 int writeSweepSummary(const SweepPlan& plan, const std::vector<std::size_t>& cases,
                       const std::vector<std::string>& dirs, const std::string& path);
 
+/// A CSV with `leading` columns (the rows' `leadingValues`), then every key of the rows'
+/// `summaries` (flattenSummary, sorted); a row lacking a key leaves its field empty.
+std::string summaryCsv(const std::vector<std::string>& leading,
+                       const std::vector<std::vector<std::string>>& leadingValues,
+                       const std::vector<nlohmann::json>& summaries);
+
+/// `text` as one CSV field: quoted (quotes doubled) when it holds a comma, quote or line break.
+std::string csvField(const std::string& text);
+
 /// A summary.json flattened to key -> text (nested keys joined by '.').
 void flattenSummary(const nlohmann::json& j, const std::string& prefix,
                     std::vector<std::pair<std::string, std::string>>& out);
