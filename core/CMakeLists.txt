@@ -1,6 +1,6 @@
 handexo_add_library(NAME core SIMBODY_PCH
     SOURCES
-        src/Attribute.cpp src/AtomicFile.cpp src/Body.cpp src/Component.cpp src/CoordinateSpringDamper.cpp src/CoreTypes.cpp
+        src/Attribute.cpp src/AtomicFile.cpp src/Body.cpp src/BodyFrame.cpp src/Component.cpp src/CoordinateSpringDamper.cpp src/CoreTypes.cpp
         src/Diagnostics.cpp src/Gravity.cpp src/Marker.cpp src/Model.cpp src/ModelSpec.cpp
         src/ModelSummary.cpp src/PinJoint.cpp src/Registry.cpp src/SystemBuilder.cpp
         src/Table.cpp src/TwoAxisJoint.cpp src/WeldJoint.cpp src/XmlModel.cpp

@@ -56,11 +56,17 @@
   <!-- Three equal gears [C]: motor +t turns the index gear -t and that the thumb gear +t. All
        three pins turn about -y_E (down), so that the motor angle is positive while the finger
        flexes (the index part then turns by a negative angle about -y_E, i.e. palmar), as the
-       paper's Fig. 7 plots it. Each mesh is the equation q_driven = ratio q_driver; form="linear"
-       writes it as a direct Simbody Constraint::Custom, which moves exactly as the
-       CoordinateCoupler form (tests/devices/GearTrainTest.cpp) and made the passive study's
-       integration 24 % faster (2.14 s -> 1.64 s); form="coupler" uses CoordinateCoupler. -->
-  <GearTrain name="gears" device="exoskeleton" form="linear">
+       paper's Fig. 7 plots it. Each mesh is the equation q_driven = ratio q_driver.
+       form="reduced" makes the train one mobility: the index and thumb parts are geared
+       followers of the motor gear (no constraint, no mobilities of their own), their moments of
+       inertia about their axes are added to the motor gear's, and their weights act through the
+       gears. It is exact here, as the base is welded to the hand and the hand to ground, and it
+       moves as the two-constraint forms do (tests/devices/GearTrainTest.cpp,
+       tests/studies/HybridStudyTest.cpp) at half the cost per realization: the passive study
+       runs in 0.19 s instead of 0.35 s. form="linear" (a direct Constraint::Custom per mesh) or
+       "coupler" (Simbody's CoordinateCoupler) keep the three parts as Simbody bodies, for a
+       base that moves. -->
+  <GearTrain name="gears" device="exoskeleton" form="reduced">
     <Mesh driver="motor_angle" driven="index_gear_angle" ratio="-1"/>
     <Mesh driver="index_gear_angle" driven="thumb_gear_angle" ratio="-1"/>
   </GearTrain>

@@ -36,8 +36,9 @@ const ControllerImpl& implOf(const SystemBuilder& built, const std::string& name
 }  // namespace
 
 void Controller::addToSystem(SystemBuilder& builder) const {
-    auto* impl = new ControllerImpl(builder.forces(), *this, m_cell->bind(builder),
-                                    builder.coordinate(m_motor->spec().coordinate));
+    auto* impl =
+        new ControllerImpl(builder.forces(), *this, m_cell->bind(builder),
+                           builder.independentCoordinate(m_motor->spec().coordinate, name()));
     SimTK::Force::Custom force(builder.forces(), impl);  // Simbody owns impl
     builder.addForce(name(), force.getForceIndex(), impl);
     Motor::attachCommand(builder, fields().motor, impl);
@@ -50,18 +51,20 @@ void Controller::initState(const Model& model, SimTK::State& state) const {
     model.system().realize(state, SimTK::Stage::Position);
     // the ring centre's circle about the ring gear's axis, in ground
     const CoordinateInfo& gear = built.coordinate(fields().ring_gear);
-    const SimTK::MobilizedBody& part = built.matter().getMobilizedBody(gear.body);
-    const SimTK::Transform X_GF =
-        part.getParentMobilizedBody().getBodyTransform(state) * part.getInboardFrame(state);
+    SimTK::Transform X_GF;  // the gear's axis frame: it turns about its z
+    if (gear.isFollower()) {
+        X_GF = built.frame(gear.followerBody).calcAxisFrame(built.matter(), state);
+    } else {
+        const SimTK::MobilizedBody& part = built.matter().getMobilizedBody(gear.body);
+        X_GF = part.getParentMobilizedBody().getBodyTransform(state) * part.getInboardFrame(state);
+    }
     RingKinematics k;
     k.axis = fromSimTK(X_GF.z());  // Simbody pins turn about z of their inboard frame
     k.centre = fromSimTK(X_GF.p());
     k.ratio = fields().gear_ratio;
     // the ring centre now, turned back to zero motor angle
     k.ring = m_cell->bind(built).ringCentreInGround(state);
-    const CoordinateInfo& motor = built.coordinate(m_motor->spec().coordinate);
-    k.ring =
-        k.ringAt(-built.matter().getMobilizedBody(motor.body).getOneQ(state, motor.qInMobilizer));
+    k.ring = k.ringAt(-built.getCoordinateValue(state, m_motor->spec().coordinate));
     implOf(built, name()).initialize(state, k);
 }
 

@@ -28,7 +28,7 @@ void CoordinateSpringDamper::connect(ConnectContext& context) {
 }
 
 void CoordinateSpringDamper::addToSystem(SystemBuilder& builder) const {
-    const CoordinateInfo& c = builder.coordinate(spec().coordinate);
+    const CoordinateInfo& c = builder.independentCoordinate(spec().coordinate, name());
     SimTK::MobilizedBody& body = builder.matter().updMobilizedBody(c.body);
     // Simbody's own elements: a linear spring and a linear damper on one mobility
     SimTK::Force::MobilityLinearSpring spring(builder.forces(), body,

@@ -140,6 +140,7 @@ Model::Model(ModelSpec spec, const Registry& registry) : m_impl(std::make_unique
     diagnostics.throwIfErrors();
 
     // add to system, then the initial state
+    for (const auto& c : m.components) c->prepare(m.builder);
     addInBodyOrder(m.components, m.builder, diagnostics);
     diagnostics.throwIfErrors();
     SimTK::MultibodySystem& system = m.builder.system();

@@ -66,12 +66,13 @@ nlohmann::json summarizeModel(const Model& model) {
         }
     }
     for (const auto& c : built.coordinates()) {
-        const SimTK::QIndex q = built.qIndex(state, c.name);
-        coordinates.push_back({{"name", c.name},
-                               {"joint", c.joint},
-                               {"value", state.getQ()[q]},
-                               {"range", {c.rangeMin, c.rangeMax}},
-                               {"prescribed", false}});
+        nlohmann::json entry = {{"name", c.name},
+                                {"joint", c.joint},
+                                {"value", built.getCoordinateValue(state, c.name)},
+                                {"range", {c.rangeMin, c.rangeMax}},
+                                {"prescribed", false}};
+        if (c.isFollower()) entry["follows"] = {{"coordinate", c.follows}, {"ratio", c.ratio}};
+        coordinates.push_back(entry);
     }
     out["bodies"] = bodies;
     out["joints"] = joints;

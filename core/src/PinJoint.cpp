@@ -1,5 +1,7 @@
 #include "handexo/core/PinJoint.h"
 
+#include <cmath>
+
 #include "handexo/core/JointFrames.h"
 #include "handexo/core/SystemBuilder.h"
 
@@ -37,20 +39,68 @@ std::string PinJoint::coordinateName() const {
     return spec().coordinate.empty() ? name() : spec().coordinate;
 }
 
-void PinJoint::addToSystem(SystemBuilder& builder) const {
-    const auto& s = spec();
-    // Simbody's pin turns about the z axis of its inboard frame: align that z with `axis`
+namespace {
+// Simbody's pin turns about the z axis of its inboard frame Z: X_PZ aligns that z with `axis`;
+// the child frame has F's orientation at q = 0: R_BZ = R_FB^T * R_FZ with R_FB = identity
+struct PinFrames {
+    SimTK::Transform X_PZ, X_BZ;
+};
+PinFrames pinFrames(const PinJointSpec& s) {
     const SimTK::Transform X_PF = jointFrameInParent(s);
     const SimTK::Rotation R_FZ(SimTK::UnitVec3(toVec3(s.axis)), SimTK::ZAxis);
-    const SimTK::Transform X_PZ(X_PF.R() * R_FZ, X_PF.p());
-    // the child frame has F's orientation at q = 0: R_BZ = R_FB^T * R_FZ with R_FB = identity
-    const SimTK::Transform X_BZ(R_FZ, toVec3(s.location_in_child));
+    return {SimTK::Transform(X_PF.R() * R_FZ, X_PF.p()),
+            SimTK::Transform(R_FZ, toVec3(s.location_in_child))};
+}
+}  // namespace
+
+void PinJoint::addToSystem(SystemBuilder& builder) const {
+    const auto& s = spec();
+    if (!builder.gearOwner(coordinateName()).empty()) return;  // the gear train builds it
+    const auto [X_PZ, X_BZ] = pinFrames(s);
     SimTK::MobilizedBody::Pin pin(builder.updBody(s.parent), X_PZ, childBody().massProperties(),
                                   X_BZ);
     pin.setDefaultAngle(s.default_value);
     builder.addBody(s.child, pin.getMobilizedBodyIndex());
     builder.addCoordinate({coordinateName(), name(), pin.getMobilizedBodyIndex(), 0, s.range_min,
                            s.range_max, s.default_value});
+}
+
+const BodyFrame& PinJoint::addAsGearFollower(SystemBuilder& builder, const std::string& driver,
+                                             double ratio) const {
+    const auto& s = spec();
+    const std::string train = builder.gearOwner(coordinateName());
+    if (builder.hasBody(s.parent) && builder.frame(s.parent).isFollower())
+        throw InputError(location(), typeName(), name(),
+                         "parent '" + s.parent + "' follows gear train '" +
+                             builder.gearOwner(coordinateName()) +
+                             "' itself; a follower must turn on a mobilized body");
+    // the driving coordinate, down to the independent one
+    const CoordinateInfo& given = builder.coordinate(driver);
+    const CoordinateInfo& root = given.isFollower() ? builder.coordinate(given.follows) : given;
+    const double total = given.isFollower() ? ratio * given.ratio : ratio;
+    if (std::abs(s.default_value - total * root.defaultValue) > 1e-12)
+        throw InputError(location(), typeName(), name(),
+                         "default_value " + std::to_string(s.default_value) +
+                             " rad disagrees with gear train '" + train +
+                             "': " + std::to_string(total) + " x " + root.name +
+                             "'s default = " + std::to_string(total * root.defaultValue) + " rad");
+    const auto [X_PZ, X_BZ] = pinFrames(s);
+    GearFollower gear;
+    gear.driver = root.body;
+    gear.driverQ = root.qInMobilizer;
+    gear.ratio = total;
+    gear.X_CA = X_PZ;
+    gear.X_AB = ~X_BZ;
+    gear.mass = childBody().massProperties();
+    builder.addFollowerBody(s.child, BodyFrame::follower(builder.bodyIndex(s.parent), gear));
+    CoordinateInfo info{
+        coordinateName(), name(),         SimTK::MobilizedBodyIndex(), 0, s.range_min,
+        s.range_max,      s.default_value};
+    info.follows = root.name;
+    info.ratio = total;
+    info.followerBody = s.child;
+    builder.addCoordinate(info);
+    return builder.frame(s.child);
 }
 
 }  // namespace handexo

@@ -8,21 +8,56 @@ namespace handexo {
 
 SystemBuilder::SystemBuilder() : m_matter(m_system), m_forces(m_system) {
     m_bodies[Body::kGround] = SimTK::GroundIndex;
+    m_frames.emplace(Body::kGround, BodyFrame::mobilized(SimTK::GroundIndex));
 }
 
 void SystemBuilder::addBody(const std::string& name, SimTK::MobilizedBodyIndex index) {
-    if (!m_bodies.emplace(name, index).second)
+    if (!m_frames.emplace(name, BodyFrame::mobilized(index)).second)
+        throw std::logic_error("body '" + name + "' added to the system twice");
+    m_bodies.emplace(name, index);
+}
+
+void SystemBuilder::addFollowerBody(const std::string& name, const BodyFrame& frame) {
+    if (!frame.isFollower())
+        throw std::logic_error("addFollowerBody: '" + name + "' is no follower");
+    if (!m_frames.emplace(name, frame).second)
         throw std::logic_error("body '" + name + "' added to the system twice");
 }
 
 bool SystemBuilder::hasBody(const std::string& name) const {
-    return m_bodies.count(name) > 0;
+    return m_frames.count(name) > 0;
 }
 
 SimTK::MobilizedBodyIndex SystemBuilder::bodyIndex(const std::string& name) const {
     const auto it = m_bodies.find(name);
-    if (it == m_bodies.end()) throw std::out_of_range("no body '" + name + "' in the system");
+    if (it != m_bodies.end()) return it->second;
+    if (m_frames.count(name)) {
+        std::string train;
+        for (const auto& c : m_coordinates)
+            if (c.followerBody == name) train = gearOwner(c.name);
+        throw std::logic_error("body '" + name + "' follows its gear train '" + train +
+                               "' (form=\"reduced\") and is no Simbody body: only ring bushings "
+                               "and controllers can use it (use form=\"linear\" otherwise)");
+    }
+    throw std::out_of_range("no body '" + name + "' in the system");
+}
+
+const BodyFrame& SystemBuilder::frame(const std::string& name) const {
+    const auto it = m_frames.find(name);
+    if (it == m_frames.end()) throw std::out_of_range("no body '" + name + "' in the system");
     return it->second;
+}
+
+void SystemBuilder::declareGeared(const std::string& coordinate, const std::string& owner) {
+    const auto [it, fresh] = m_gearOwners.emplace(coordinate, owner);
+    if (!fresh && it->second != owner)
+        throw std::logic_error("coordinate '" + coordinate + "' is driven by gear trains '" +
+                               it->second + "' and '" + owner + "'");
+}
+
+std::string SystemBuilder::gearOwner(const std::string& coordinate) const {
+    const auto it = m_gearOwners.find(coordinate);
+    return it == m_gearOwners.end() ? "" : it->second;
 }
 
 const SimTK::MobilizedBody& SystemBuilder::body(const std::string& name) const {
@@ -51,14 +86,37 @@ const CoordinateInfo& SystemBuilder::coordinate(const std::string& name) const {
     throw std::out_of_range("no coordinate '" + name + "' in the system");
 }
 
-SimTK::QIndex SystemBuilder::qIndex(const SimTK::State& state, const std::string& name) const {
+const CoordinateInfo& SystemBuilder::independentCoordinate(const std::string& name,
+                                                           const std::string& user) const {
     const CoordinateInfo& c = coordinate(name);
+    if (c.isFollower())
+        throw std::logic_error("'" + user + "' acts on coordinate '" + name + "', which follows '" +
+                               c.follows + "' through gear train '" + gearOwner(name) +
+                               "' (form=\"reduced\") and has no mobility of its own; act on '" +
+                               c.follows + "' or use form=\"linear\"");
+    return c;
+}
+
+SimTK::QIndex SystemBuilder::qIndex(const SimTK::State& state, const std::string& name) const {
+    const CoordinateInfo& c = independentCoordinate(name, "qIndex");
     return SimTK::QIndex(m_matter.getMobilizedBody(c.body).getFirstQIndex(state) + c.qInMobilizer);
 }
 
 SimTK::UIndex SystemBuilder::uIndex(const SimTK::State& state, const std::string& name) const {
-    const CoordinateInfo& c = coordinate(name);
+    const CoordinateInfo& c = independentCoordinate(name, "uIndex");
     return SimTK::UIndex(m_matter.getMobilizedBody(c.body).getFirstUIndex(state) + c.qInMobilizer);
+}
+
+double SystemBuilder::getCoordinateValue(const SimTK::State& state, const std::string& name) const {
+    const CoordinateInfo& c = coordinate(name);
+    if (c.isFollower()) return c.ratio * getCoordinateValue(state, c.follows);
+    return m_matter.getMobilizedBody(c.body).getOneQ(state, c.qInMobilizer);
+}
+
+double SystemBuilder::getCoordinateSpeed(const SimTK::State& state, const std::string& name) const {
+    const CoordinateInfo& c = coordinate(name);
+    if (c.isFollower()) return c.ratio * getCoordinateSpeed(state, c.follows);
+    return m_matter.getMobilizedBody(c.body).getOneU(state, c.qInMobilizer);
 }
 
 void SystemBuilder::addStation(StationInfo info) {

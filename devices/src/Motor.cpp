@@ -118,7 +118,8 @@ void Motor::connect(ConnectContext& context) {
 }
 
 void Motor::addToSystem(SystemBuilder& builder) const {
-    auto* impl = new MotorImpl(builder.forces(), builder.coordinate(spec().coordinate), spec());
+    auto* impl = new MotorImpl(builder.forces(),
+                               builder.independentCoordinate(spec().coordinate, name()), spec());
     Force::Custom force(builder.forces(), impl);  // Simbody owns impl
     builder.addForce(name(), force.getForceIndex(), impl);
 }

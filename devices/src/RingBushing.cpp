@@ -48,8 +48,8 @@ void RingBushing::connect(ConnectContext& context) {
 void RingBushing::addToSystem(SystemBuilder& builder) const {
     const auto& s = spec();
     const SimTK::Transform X_RF(bodyFixedXYZ(s.ring_orientation), toSimTK(s.ring_location));
-    auto* impl = new RingBushingImpl(builder.forces(), builder.body(s.ring_body), X_RF,
-                                     builder.body(s.finger_body), toSimTK(s.stiffness),
+    auto* impl = new RingBushingImpl(builder.forces(), builder.frame(s.ring_body), X_RF,
+                                     builder.frame(s.finger_body), toSimTK(s.stiffness),
                                      toSimTK(s.damping), s.axes_on == "finger");
     SimTK::Force::Custom force(builder.forces(), impl);  // Simbody owns impl
     builder.addForce(name(), force.getForceIndex(), impl);

@@ -12,14 +12,14 @@ using SimTK::Transform;
 using SimTK::Vector;
 using SimTK::Vector_;
 
-RingBushingImpl::RingBushingImpl(const GeneralForceSubsystem& forces, const MobilizedBody& ring,
-                                 const Transform& X_RF, const MobilizedBody& finger,
+RingBushingImpl::RingBushingImpl(const GeneralForceSubsystem& forces, const BodyFrame& ring,
+                                 const Transform& X_RF, const BodyFrame& finger,
                                  const SimTK::Vec3& stiffness, const SimTK::Vec3& damping,
                                  bool frameOnFinger)
     : m_forces(forces),
-      m_ring(ring.getMobilizedBodyIndex()),
-      m_finger(finger.getMobilizedBodyIndex()),
-      m_matter(ring.getMatterSubsystem()),
+      m_ring(ring),
+      m_finger(finger),
+      m_matter(forces.getMultibodySystem().getMatterSubsystem()),
       m_X_RF(X_RF),
       m_defaultStiffness(stiffness),
       m_defaultDamping(damping),
@@ -34,44 +34,42 @@ void RingBushingImpl::realizeTopology(State& state) const {
 }
 
 RingBushingImpl::Kinematics RingBushingImpl::calcKinematics(const State& state) const {
-    const MobilizedBody& ring = m_matter.getMobilizedBody(m_ring);
-    const MobilizedBody& finger = m_matter.getMobilizedBody(m_finger);
     Kinematics k;
-    const Transform& X_GR = ring.getBodyTransform(state);
-    const Transform& X_GP = finger.getBodyTransform(state);
+    k.X_GR = m_ring.calcPose(m_matter, state);
+    k.X_GP = m_finger.calcPose(m_matter, state);
     k.p_PS = getFingerStation(state);
-    const SimTK::Vec3 p_GS = X_GP * k.p_PS, p_GR = X_GR * m_X_RF.p();
+    const SimTK::Vec3 p_GS = k.X_GP * k.p_PS, p_GR = k.X_GR * m_X_RF.p();
     const SimTK::Vec3 r_G = p_GS - p_GR;
-    k.X_GF = calcRingFrame(state);
+    k.X_GF = calcRingFrame(state, k.X_GR, k.X_GP);
     const SimTK::Rotation& R_GF = k.X_GF.R();
     k.d = ~R_GF * r_G;
-    const SimTK::Vec3 v_GS = finger.findStationVelocityInGround(state, k.p_PS);
-    const SimTK::Vec3 v_GR = ring.findStationVelocityInGround(state, m_X_RF.p());
-    const SimTK::Vec3& w_GF =
-        m_frameOnFinger ? finger.getBodyAngularVelocity(state) : ring.getBodyAngularVelocity(state);
+    const SimTK::Vec3 v_GS = m_finger.calcStationVelocity(m_matter, state, k.p_PS);
+    const SimTK::Vec3 v_GR = m_ring.calcStationVelocity(m_matter, state, m_X_RF.p());
+    const SimTK::Vec3 w_GF = m_frameOnFinger ? m_finger.calcAngularVelocity(m_matter, state)
+                                             : m_ring.calcAngularVelocity(m_matter, state);
     // rate seen from the frame: relative velocity less the frame's rotation
     k.dDot = ~R_GF * (v_GS - v_GR - w_GF % r_G);
     // the two application points: on the frame's body, the point coincident with the other one
     if (m_frameOnFinger) {
         k.onRing = m_X_RF.p();
-        k.onFinger = ~X_GP * p_GR;
+        k.onFinger = ~k.X_GP * p_GR;
     } else {
-        k.onRing = ~X_GR * p_GS;
+        k.onRing = ~k.X_GR * p_GS;
         k.onFinger = k.p_PS;
     }
     return k;
 }
 
 void RingBushingImpl::calcForce(const State& state, Vector_<SpatialVec>& bodyForces,
-                                Vector_<SimTK::Vec3>&, Vector&) const {
+                                Vector_<SimTK::Vec3>&, Vector& mobilityForces) const {
     const Kinematics k = calcKinematics(state);
     const SimTK::Vec3& K = getDiscrete<SimTK::Vec3>(m_forces, state, m_stiffnessIndex);
     const SimTK::Vec3& C = getDiscrete<SimTK::Vec3>(m_forces, state, m_dampingIndex);
     // eq. 2, force of the finger on the ring
     const SimTK::Vec3 f_F = K.elementwiseMultiply(k.d) + C.elementwiseMultiply(k.dDot);
     const SimTK::Vec3 f_G = k.X_GF.R() * f_F;
-    m_matter.getMobilizedBody(m_ring).applyForceToBodyPoint(state, k.onRing, f_G, bodyForces);
-    m_matter.getMobilizedBody(m_finger).applyForceToBodyPoint(state, k.onFinger, -f_G, bodyForces);
+    m_ring.applyForceToStation(m_matter, state, k.onRing, f_G, bodyForces, mobilityForces);
+    m_finger.applyForceToStation(m_matter, state, k.onFinger, -f_G, bodyForces, mobilityForces);
 }
 
 Real RingBushingImpl::calcPotentialEnergy(const State& state) const {
@@ -87,12 +85,12 @@ void RingBushingImpl::realizeAcceleration(const State& state) const {
 }
 
 void RingBushingImpl::placeFingerStation(State& state) const {
-    const MobilizedBody& ring = m_matter.getMobilizedBody(m_ring);
-    const MobilizedBody& finger = m_matter.getMobilizedBody(m_finger);
-    const SimTK::Vec3 p_GFo = ring.findStationLocationInGround(state, m_X_RF.p());
-    const SimTK::Rotation R_GF = ring.getBodyRotation(state) * m_X_RF.R();
-    const SimTK::Rotation R_PF = ~finger.getBodyRotation(state) * R_GF;
-    const SimTK::Vec3 p_PS = finger.findStationAtGroundPoint(state, p_GFo);
+    const Transform X_GR = m_ring.calcPose(m_matter, state);
+    const Transform X_GP = m_finger.calcPose(m_matter, state);
+    const SimTK::Vec3 p_GFo = X_GR * m_X_RF.p();
+    const SimTK::Rotation R_GF = X_GR.R() * m_X_RF.R();
+    const SimTK::Rotation R_PF = ~X_GP.R() * R_GF;
+    const SimTK::Vec3 p_PS = ~X_GP * p_GFo;
     // (writing an Instance-stage value invalidates the positions read above)
     updDiscrete<SimTK::Vec3>(m_forces, state, m_stationIndex) = p_PS;
     updDiscrete<SimTK::Quaternion>(m_forces, state, m_fingerFrameIndex) =
@@ -132,12 +130,16 @@ SimTK::Vec3 RingBushingImpl::getFingerStation(const State& state) const {
 namespace handexo {
 
 SimTK::Transform RingBushingImpl::calcRingFrame(const State& state) const {
-    const Transform& X_GR = m_matter.getMobilizedBody(m_ring).getBodyTransform(state);
+    return calcRingFrame(state, m_ring.calcPose(m_matter, state),
+                         m_frameOnFinger ? m_finger.calcPose(m_matter, state) : Transform());
+}
+
+SimTK::Transform RingBushingImpl::calcRingFrame(const State& state, const Transform& X_GR,
+                                                const Transform& X_GP) const {
     // the frame's axes turn with the ring body, or with the finger
     if (!m_frameOnFinger) return X_GR * m_X_RF;
-    const SimTK::Rotation& R_GP = m_matter.getMobilizedBody(m_finger).getBodyRotation(state);
     const SimTK::Rotation R_PF(getDiscrete<SimTK::Quaternion>(m_forces, state, m_fingerFrameIndex));
-    return Transform(R_GP * R_PF, X_GR * m_X_RF.p());
+    return Transform(X_GP.R() * R_PF, X_GR * m_X_RF.p());
 }
 
 }  // namespace handexo

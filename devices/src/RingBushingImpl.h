@@ -1,6 +1,7 @@
 #pragma once
 // The Simbody force element behind RingBushing (see RingBushing.h for the theory).
 
+#include "handexo/core/BodyFrame.h"
 #include "handexo/core/StateVariables.h"
 #include "handexo/devices/RingBushing.h"
 
@@ -8,8 +9,9 @@ namespace handexo {
 
 class RingBushingImpl : public SimTK::Force::Custom::Implementation {
 public:
-    RingBushingImpl(const SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& ring,
-                    const SimTK::Transform& X_RF, const SimTK::MobilizedBody& finger,
+    /// The ring body may be a geared follower (BodyFrame.h); so may the finger's.
+    RingBushingImpl(const SimTK::GeneralForceSubsystem& forces, const BodyFrame& ring,
+                    const SimTK::Transform& X_RF, const BodyFrame& finger,
                     const SimTK::Vec3& stiffness, const SimTK::Vec3& damping, bool frameOnFinger);
 
     void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
@@ -28,19 +30,23 @@ public:
     SimTK::Vec3 getFingerStation(const SimTK::State& state) const;
     /// X_GF, the ring frame in ground (state realized to Position).
     SimTK::Transform calcRingFrame(const SimTK::State& state) const;
+    /// The same, from the two bodies' poses.
+    SimTK::Transform calcRingFrame(const SimTK::State& state, const SimTK::Transform& X_GR,
+                                   const SimTK::Transform& X_GP) const;
 
 private:
     struct Kinematics {
-        SimTK::Transform X_GF;  // the bushing frame, origin at the ring centre
-        SimTK::Vec3 p_PS;       // finger station in P
-        SimTK::Vec3 onRing;     // where f acts on R, in R
-        SimTK::Vec3 onFinger;   // where -f acts on P, in P
-        SimTK::Vec3 d, dDot;    // in F
+        SimTK::Transform X_GR, X_GP;  // the ring body and the finger body
+        SimTK::Transform X_GF;        // the bushing frame, origin at the ring centre
+        SimTK::Vec3 p_PS;             // finger station in P
+        SimTK::Vec3 onRing;           // where f acts on R, in R
+        SimTK::Vec3 onFinger;         // where -f acts on P, in P
+        SimTK::Vec3 d, dDot;          // in F
     };
     Kinematics calcKinematics(const SimTK::State& state) const;
 
     const SimTK::GeneralForceSubsystem& m_forces;
-    SimTK::MobilizedBodyIndex m_ring, m_finger;
+    BodyFrame m_ring, m_finger;
     const SimTK::SimbodyMatterSubsystem& m_matter;
     SimTK::Transform m_X_RF;
     SimTK::Vec3 m_defaultStiffness, m_defaultDamping;

@@ -75,7 +75,7 @@ MusclePath MusclePath::bind(const SystemBuilder& built, const std::vector<PathPo
             if (!contains(spanned, b)) spanned.push_back(b);
         }
     for (const CoordinateInfo& info : built.coordinates()) {
-        if (!contains(spanned, info.body)) continue;
+        if (info.isFollower() || !contains(spanned, info.body)) continue;
         if (!SimTK::MobilizedBody::Pin::isInstanceOf(matter.getMobilizedBody(info.body)))
             throw std::logic_error("muscle path spans coordinate '" + info.name +
                                    "', which is not on a pin mobilizer");

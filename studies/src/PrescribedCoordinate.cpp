@@ -106,7 +106,7 @@ void PrescribedCoordinate::connect(ConnectContext& context) {
 }
 
 void PrescribedCoordinate::addToSystem(SystemBuilder& builder) const {
-    const CoordinateInfo& c = builder.coordinate(spec().coordinate);
+    const CoordinateInfo& c = builder.independentCoordinate(spec().coordinate, name());
     SimTK::Motion::Custom(builder.matter().updMobilizedBody(c.body),
                           new TrajectoryMotion(m_trajectory));
 }

@@ -109,3 +109,122 @@ TEST(GearTrain, LinearFormMovesExactlyAsTheCoordinateCoupler) {
     EXPECT_GT(std::abs(end[0]), 0.1);
     EXPECT_EQ(summarizeModel(linear)["independent_dofs_exoskeleton"], 1);
 }
+
+namespace {
+std::string withForm(const std::string& xml, const std::string& form) {
+    std::string out = xml;
+    out.replace(out.find("<GearTrain name=\"gears\">"), 24,
+                "<GearTrain name=\"gears\" form=\"" + form + "\">");
+    return out;
+}
+
+// motor angle and the two driven angles over 0.5 s from the motor turning at 1 rad/s (gravity
+// swings the off-axis centres of mass), and the energy drift
+struct Swing {
+    std::vector<double> angles;
+    double energyDrift = 0;
+};
+Swing swing(const Model& m) {
+    const SystemBuilder& built = m.built();
+    SimTK::State s = m.initialState();
+    for (const char* c : {"motor_angle", "index_angle", "thumb_angle"}) {
+        const CoordinateInfo& info = built.coordinate(c);
+        if (!info.isFollower()) s.updU()[built.uIndex(s, c)] = c[0] == 'i' ? -1.0 : 1.0;
+    }
+    SimTK::RungeKuttaMersonIntegrator integrator(m.system());
+    integrator.setAccuracy(1e-10);
+    integrator.setConstraintTolerance(1e-12);
+    SimTK::TimeStepper stepper(m.system(), integrator);
+    stepper.initialize(s);
+    const double energy0 = m.system().calcEnergy(integrator.getState());
+    Swing out;
+    for (int k = 1; k <= 50; ++k) {
+        stepper.stepTo(0.01 * k);
+        const SimTK::State& x = integrator.getState();
+        for (const char* c : {"motor_angle", "index_angle", "thumb_angle"})
+            out.angles.push_back(built.getCoordinateValue(x, c));
+        out.energyDrift = std::max(out.energyDrift, std::abs(m.system().calcEnergy(x) - energy0));
+    }
+    return out;
+}
+}  // namespace
+
+TEST(GearTrain, ReducedFormHasOneMobilityAndNoConstraint) {
+    const auto r = test::deviceRegistry();
+    Model m(readModelString(withForm(test::threeGears(), "reduced"), r), r);
+    const auto summary = summarizeModel(m);
+    EXPECT_EQ(summary["mobilities"], 1);
+    EXPECT_EQ(summary["constraint_equations"], 0);
+    EXPECT_EQ(summary["independent_dofs_exoskeleton"], 1);
+    const SystemBuilder& built = m.built();
+    EXPECT_TRUE(built.frame("thumb_part").isFollower());
+    EXPECT_EQ(built.coordinate("thumb_angle").follows, "motor_angle");
+    EXPECT_EQ(built.coordinate("thumb_angle").ratio, 1.0);  // (-1) * (-1) through the chain
+    EXPECT_THROW(built.bodyIndex("index_part"), std::logic_error);
+    EXPECT_THROW(built.uIndex(m.initialState(), "index_angle"), std::logic_error);
+}
+
+TEST(GearTrain, ReducedFormMovesExactlyAsTheConstrainedForm) {
+    // gravity lies in the gears' plane, so the followers' weights turn the train: their
+    // reflected inertia and their weight through the gears must reproduce the constrained motion
+    const auto r = test::deviceRegistry();
+    Model linear(readModelString(withForm(test::threeGears(), "linear"), r), r);
+    Model reduced(readModelString(withForm(test::threeGears(), "reduced"), r), r);
+    const Swing a = swing(linear), b = swing(reduced);
+    ASSERT_EQ(a.angles.size(), b.angles.size());
+    double largest = 0;
+    for (std::size_t i = 0; i < a.angles.size(); ++i) {
+        EXPECT_NEAR(a.angles[i], b.angles[i], 1e-8) << i;
+        largest = std::max(largest, std::abs(a.angles[i]));
+    }
+    EXPECT_GT(largest, 0.2) << "the gears should have turned";
+    // the reduced train keeps Simbody's energy balance: reflected kinetic energy plus the
+    // followers' potential energy
+    EXPECT_LT(b.energyDrift, 1e-9);
+}
+
+TEST(GearTrain, ReducedFormWithoutGravityKeepsTheFollowersWeightless) {
+    const auto r = test::deviceRegistry();
+    std::string xml = withForm(test::threeGears(), "reduced");
+    xml.erase(xml.find("<Gravity"),
+              xml.find("/>", xml.find("<Gravity")) + 2 - xml.find("<Gravity"));
+    Model m(readModelString(xml, r), r);
+    EXPECT_THROW(m.built().forceIndex("gears"), std::out_of_range);
+    // a free train coasts at constant speed
+    const Swing s = swing(m);
+    EXPECT_NEAR(s.angles[3 * 49], 0.5, 1e-9);
+}
+
+TEST(GearTrain, ReducedFormNeedsAGroundFixedCarrier) {
+    const auto r = test::deviceRegistry();
+    std::string xml = withForm(test::threeGears(), "reduced");
+    xml.replace(xml.find("<WeldJoint name=\"mount\""), 10, "<PinJoint ");
+    const std::string message =
+        test::inputErrorOf([&] { Model m(readModelString(xml, r, "g.xml"), r); });
+    EXPECT_NE(message.find("GearTrain 'gears': form=\"reduced\" needs the gears' carrier"),
+              std::string::npos)
+        << message;
+}
+
+TEST(GearTrain, ReducedFormReportsALoopAndAMotorOnAFollower) {
+    const auto r = test::deviceRegistry();
+    std::string twice = withForm(test::threeGears(), "reduced");
+    twice.replace(twice.find("</GearTrain>"), 12,
+                  "  <Mesh driver=\"motor_angle\" driven=\"thumb_angle\"/>\n</GearTrain>");
+    const std::string message =
+        test::inputErrorOf([&] { Model m(readModelString(twice, r, "g.xml"), r); });
+    EXPECT_NE(message.find("coordinate 'thumb_angle' is driven by two meshes"), std::string::npos)
+        << message;
+    const std::string motor = withForm(test::threeGears("<Motor name=\"motor\" "
+                                                        "coordinate=\"index_angle\"/>\n"),
+                                       "reduced");
+    try {
+        Model m(readModelString(motor, r), r);
+        FAIL() << "a motor on a follower's coordinate was built";
+    } catch (const std::logic_error& e) {
+        EXPECT_NE(std::string(e.what()).find("'motor' acts on coordinate 'index_angle', which "
+                                             "follows 'motor_angle'"),
+                  std::string::npos)
+            << e.what();
+    }
+}

@@ -73,6 +73,35 @@ TEST(HybridStudy, MusclesBalanceTheIdTorquesAndTheFingerDrivesTheExoskeleton) {
     }
 }
 
+TEST(HybridStudy, ReducedGearTrainRunsAsTheConstrainedOne) {
+    // the shipped exoskeleton's gears are one mobility (form="reduced"); the same study with the
+    // gears as two constraint equations must give the same ring force and motor angle
+    const auto r = test::allTypes();
+    std::vector<Table> tables;
+    for (const char* form : {"reduced", "linear"}) {
+        ModelSpec spec =
+            readModelFile(std::string(HANDEXO_MODELS_DIR) + "/studies/paper_passive.xml", r);
+        setAttribute(r, *spec.upd("study"), "duration", "0.3");
+        setAttribute(r, *spec.upd("study"), "accuracy", "1e-6");
+        setAttribute(r, *spec.upd("gears"), "form", form);
+        Model model(spec, r);
+        tables.push_back(HybridStudy(model).run(model.initialState()).table);
+    }
+    ASSERT_EQ(tables[0].rowCount(), tables[1].rowCount());
+    for (const char* column : {"motor_angle", "motor_speed", "ring_force_z", "ring_force_x",
+                               "id_torque_mcp_flexion"}) {
+        const auto& a = tables[0].column(column);
+        const auto& b = tables[1].column(column);
+        double scale = 0, difference = 0;
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            scale = std::max(scale, std::abs(b[i]));
+            difference = std::max(difference, std::abs(a[i] - b[i]));
+        }
+        EXPECT_LT(difference, 1e-4 * scale) << column;
+        EXPECT_GT(scale, 0) << column;
+    }
+}
+
 TEST(HybridStudy, NeedsItsParts) {
     const auto r = test::allTypes();
     Model model(readModelFile(std::string(HANDEXO_MODELS_DIR) + "/hand_exo.xml", r), r);

@@ -50,6 +50,9 @@ public:
     virtual std::vector<std::string> requiredComponents() const { return {}; }
     /// Bodies that addToSystem creates (e.g. a joint's child).
     virtual std::vector<std::string> providedBodies() const { return {}; }
+    /// Called on every component before any addToSystem, for what changes how other components
+    /// are built (a reduced gear train declares the joints it builds itself as followers).
+    virtual void prepare(SystemBuilder& builder) const {}
     /// Adds this component's Simbody elements. Called once, in an order that honours
     /// requiredBodies/providedBodies.
     virtual void addToSystem(SystemBuilder& builder) const = 0;

@@ -7,6 +7,8 @@
 
 namespace handexo {
 
+class BodyFrame;
+
 struct PinJointSpec : SpecOf<PinJointSpec>, JointFrames, CoordinateFields {
     static constexpr const char* kTypeName = "PinJoint";
     Vec3 axis{0, 0, 1};  ///< rotation axis in F (normalised when built)
@@ -18,6 +20,12 @@ public:
     void validate(Diagnostics& diagnostics) const override;
     void addToSystem(SystemBuilder& builder) const override;
     std::string coordinateName() const;
+    /// Builds the child as a geared follower (BodyFrame.h) instead of a mobilized body: it turns
+    /// about this joint's axis by `ratio` times coordinate `driver`, which must already be built.
+    /// Called by a reduced GearTrain, which declared the coordinate in prepare(); addToSystem()
+    /// then builds nothing. Returns the follower's frame.
+    const BodyFrame& addAsGearFollower(SystemBuilder& builder, const std::string& driver,
+                                       double ratio) const;
 
     static std::shared_ptr<const AttributeTable> attributes();
 };

@@ -10,10 +10,23 @@
 #include <string>
 #include <vector>
 
+#include "handexo/core/BodyFrame.h"
+
 namespace handexo {
 
 /// A generalized coordinate created by a joint.
 struct CoordinateInfo {
+    CoordinateInfo() = default;
+    CoordinateInfo(std::string name, std::string joint, SimTK::MobilizedBodyIndex body,
+                   int qInMobilizer, double rangeMin, double rangeMax, double defaultValue)
+        : name(std::move(name)),
+          joint(std::move(joint)),
+          body(body),
+          qInMobilizer(qInMobilizer),
+          rangeMin(rangeMin),
+          rangeMax(rangeMax),
+          defaultValue(defaultValue) {}
+
     std::string name;
     std::string joint;                   ///< the joint component that owns it
     SimTK::MobilizedBodyIndex body;      ///< the mobilized body whose mobilizer carries it
@@ -21,6 +34,12 @@ struct CoordinateInfo {
     double rangeMin = -SimTK::Infinity;  ///< rad
     double rangeMax = SimTK::Infinity;   ///< rad
     double defaultValue = 0;             ///< rad
+    /// A geared follower's coordinate has no mobility of its own: its value is `ratio` times the
+    /// independent coordinate `follows`, and `body` is invalid. Empty for every other coordinate.
+    std::string follows;
+    double ratio = 1;
+    std::string followerBody;  ///< the follower body it turns
+    bool isFollower() const { return !follows.empty(); }
 };
 
 /// A named point fixed on a body.
@@ -44,20 +63,40 @@ public:
     const SimTK::GeneralForceSubsystem& forces() const { return m_forces; }
 
     void addBody(const std::string& name, SimTK::MobilizedBodyIndex index);
+    /// A body that is not a Simbody mobilized body but a geared follower (BodyFrame.h).
+    void addFollowerBody(const std::string& name, const BodyFrame& frame);
+    /// A mobilized body or a follower.
     bool hasBody(const std::string& name) const;
-    /// "ground" or a body some joint created; throws std::out_of_range otherwise.
+    /// "ground" or a mobilized body some joint created; throws std::out_of_range otherwise, and
+    /// std::logic_error (naming the gear train) for a follower, which has no mobilized body.
     SimTK::MobilizedBodyIndex bodyIndex(const std::string& name) const;
     const SimTK::MobilizedBody& body(const std::string& name) const;
     SimTK::MobilizedBody& updBody(const std::string& name);
     const std::map<std::string, SimTK::MobilizedBodyIndex>& bodies() const { return m_bodies; }
+    /// How body `name` moves: a mobilized body or a follower (throws std::out_of_range).
+    const BodyFrame& frame(const std::string& name) const;
 
     void addCoordinate(CoordinateInfo info);
     const CoordinateInfo& coordinate(const std::string& name) const;
+    /// The coordinate, which must have a mobility of its own for `user` (a component name) to act
+    /// on it; throws std::logic_error for a follower's coordinate.
+    const CoordinateInfo& independentCoordinate(const std::string& name,
+                                                const std::string& user) const;
     bool hasCoordinate(const std::string& name) const;
     const std::vector<CoordinateInfo>& coordinates() const { return m_coordinates; }
-    /// Index of the coordinate's q in the State (valid after realizeTopology).
+    /// Index of the coordinate's q in the State (valid after realizeTopology; independent
+    /// coordinates only).
     SimTK::QIndex qIndex(const SimTK::State& state, const std::string& name) const;
     SimTK::UIndex uIndex(const SimTK::State& state, const std::string& name) const;
+    /// The coordinate's value (rad) and speed (rad/s), followers' included.
+    double getCoordinateValue(const SimTK::State& state, const std::string& name) const;
+    double getCoordinateSpeed(const SimTK::State& state, const std::string& name) const;
+
+    /// Declared by a gear train in Component::prepare(), before any joint is built: the joint of
+    /// `coordinate` is built by the train `owner` as a follower, not as a mobilized body.
+    void declareGeared(const std::string& coordinate, const std::string& owner);
+    /// The train that builds `coordinate`'s joint, or "".
+    std::string gearOwner(const std::string& coordinate) const;
 
     void addStation(StationInfo info);
     const StationInfo& station(const std::string& name) const;
@@ -81,6 +120,8 @@ private:
     SimTK::SimbodyMatterSubsystem m_matter;
     SimTK::GeneralForceSubsystem m_forces;
     std::map<std::string, SimTK::MobilizedBodyIndex> m_bodies;
+    std::map<std::string, BodyFrame> m_frames;        // every body, followers included
+    std::map<std::string, std::string> m_gearOwners;  // coordinate -> gear train
     std::vector<CoordinateInfo> m_coordinates;
     std::vector<StationInfo> m_stations;
     std::map<std::string, SimTK::ForceIndex> m_forceIndices;
