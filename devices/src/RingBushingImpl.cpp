@@ -31,6 +31,22 @@ void RingBushingImpl::realizeTopology(State& state) const {
     m_stationIndex = allocateDiscrete(m_forces, state, Stage::Instance, SimTK::Vec3(0));
     m_fingerFrameIndex = allocateDiscrete(m_forces, state, Stage::Instance, SimTK::Quaternion());
     m_energyIndex = m_forces.allocateZ(state, Vector(1, 0.0));
+    m_evaluatedIndex =
+        m_forces.allocateLazyCacheEntry(state, Stage::Velocity, new SimTK::Value<Evaluated>());
+}
+
+const RingBushingImpl::Evaluated& RingBushingImpl::evaluate(const State& state) const {
+    auto& cached =
+        SimTK::Value<Evaluated>::updDowncast(m_forces.updCacheEntry(state, m_evaluatedIndex)).upd();
+    if (!m_forces.isCacheValueRealized(state, m_evaluatedIndex)) {
+        cached.k = calcKinematics(state);
+        const SimTK::Vec3& K = getDiscrete<SimTK::Vec3>(m_forces, state, m_stiffnessIndex);
+        const SimTK::Vec3& C = getDiscrete<SimTK::Vec3>(m_forces, state, m_dampingIndex);
+        // eq. 2, force of the finger on the ring
+        cached.f_F = K.elementwiseMultiply(cached.k.d) + C.elementwiseMultiply(cached.k.dDot);
+        m_forces.markCacheValueRealized(state, m_evaluatedIndex);
+    }
+    return cached;
 }
 
 RingBushingImpl::Kinematics RingBushingImpl::calcKinematics(const State& state) const {
@@ -62,14 +78,10 @@ RingBushingImpl::Kinematics RingBushingImpl::calcKinematics(const State& state) 
 
 void RingBushingImpl::calcForce(const State& state, Vector_<SpatialVec>& bodyForces,
                                 Vector_<SimTK::Vec3>&, Vector& mobilityForces) const {
-    const Kinematics k = calcKinematics(state);
-    const SimTK::Vec3& K = getDiscrete<SimTK::Vec3>(m_forces, state, m_stiffnessIndex);
-    const SimTK::Vec3& C = getDiscrete<SimTK::Vec3>(m_forces, state, m_dampingIndex);
-    // eq. 2, force of the finger on the ring
-    const SimTK::Vec3 f_F = K.elementwiseMultiply(k.d) + C.elementwiseMultiply(k.dDot);
-    const SimTK::Vec3 f_G = k.X_GF.R() * f_F;
-    m_ring.applyForceToStation(m_matter, state, k.onRing, f_G, bodyForces, mobilityForces);
-    m_finger.applyForceToStation(m_matter, state, k.onFinger, -f_G, bodyForces, mobilityForces);
+    const Evaluated& e = evaluate(state);
+    const SimTK::Vec3 f_G = e.k.X_GF.R() * e.f_F;
+    m_ring.applyForceToStation(m_matter, state, e.k.onRing, f_G, bodyForces, mobilityForces);
+    m_finger.applyForceToStation(m_matter, state, e.k.onFinger, -f_G, bodyForces, mobilityForces);
 }
 
 Real RingBushingImpl::calcPotentialEnergy(const State& state) const {
@@ -79,9 +91,9 @@ Real RingBushingImpl::calcPotentialEnergy(const State& state) const {
 }
 
 void RingBushingImpl::realizeAcceleration(const State& state) const {
-    const Kinematics k = calcKinematics(state);
+    const Evaluated& e = evaluate(state);
     const SimTK::Vec3& C = getDiscrete<SimTK::Vec3>(m_forces, state, m_dampingIndex);
-    m_forces.updZDot(state)[m_energyIndex] = ~k.dDot * C.elementwiseMultiply(k.dDot);
+    m_forces.updZDot(state)[m_energyIndex] = ~e.k.dDot * C.elementwiseMultiply(e.k.dDot);
 }
 
 void RingBushingImpl::placeFingerStation(State& state) const {
@@ -98,17 +110,16 @@ void RingBushingImpl::placeFingerStation(State& state) const {
 }
 
 RingBushingOutputs RingBushingImpl::calcOutputs(const State& state) const {
-    const Kinematics k = calcKinematics(state);
+    const Evaluated& e = evaluate(state);
     const SimTK::Vec3& K = getDiscrete<SimTK::Vec3>(m_forces, state, m_stiffnessIndex);
     const SimTK::Vec3& C = getDiscrete<SimTK::Vec3>(m_forces, state, m_dampingIndex);
-    const SimTK::Vec3 f_F = K.elementwiseMultiply(k.d) + C.elementwiseMultiply(k.dDot);
     RingBushingOutputs out;
-    out.deflection = fromSimTK(k.d);
-    out.deflectionRate = fromSimTK(k.dDot);
-    out.forceInRing = fromSimTK(f_F);
-    out.forceInGround = fromSimTK(k.X_GF.R() * f_F);
-    out.potentialEnergy = 0.5 * ~k.d * K.elementwiseMultiply(k.d);
-    out.power = ~k.dDot * C.elementwiseMultiply(k.dDot);
+    out.deflection = fromSimTK(e.k.d);
+    out.deflectionRate = fromSimTK(e.k.dDot);
+    out.forceInRing = fromSimTK(e.f_F);
+    out.forceInGround = fromSimTK(e.k.X_GF.R() * e.f_F);
+    out.potentialEnergy = 0.5 * ~e.k.d * K.elementwiseMultiply(e.k.d);
+    out.power = ~e.k.dDot * C.elementwiseMultiply(e.k.dDot);
     out.dissipatedEnergy = m_forces.getZ(state)[m_energyIndex];
     return out;
 }

@@ -44,6 +44,13 @@ private:
         SimTK::Vec3 d, dDot;          // in F
     };
     Kinematics calcKinematics(const SimTK::State& state) const;
+    // the kinematics and eq. 2's force (in F), computed once per realized velocity state (the
+    // force element, the load cell and the energy rate all ask for them)
+    struct Evaluated {
+        Kinematics k;
+        SimTK::Vec3 f_F;
+    };
+    const Evaluated& evaluate(const SimTK::State& state) const;
 
     const SimTK::GeneralForceSubsystem& m_forces;
     BodyFrame m_ring, m_finger;
@@ -54,6 +61,7 @@ private:
     // topology resources, allocated once in realizeTopology (Simbody's own pattern)
     mutable SimTK::DiscreteVariableIndex m_stiffnessIndex, m_dampingIndex, m_stationIndex,
         m_fingerFrameIndex;
+    mutable SimTK::CacheEntryIndex m_evaluatedIndex;
     mutable SimTK::ZIndex m_energyIndex;
 };
 
