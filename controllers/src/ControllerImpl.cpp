@@ -90,7 +90,17 @@ ControlInputs ControllerImpl::calcInputs(const State& state,
 
 double ControllerImpl::calcCommandedTorque(const State& state) const {
     if (m_controller.isSampled()) return getDiscrete<SimTK::Vec2>(m_forces, state, m_heldIndex)[0];
-    return calcReport(state).torque;
+    return calcContinuousOutputs(state).torque;
+}
+
+ControlOutputs ControllerImpl::calcContinuousOutputs(const State& state) const {
+    const ControlLaw& law = m_controller.law();
+    // a law that ignores the ring force does not read the load cell
+    const SimTK::Vec3 reading =
+        law.readsForce() ? toSimTK(m_cell.calcReadingWithoutNoise(state)) : SimTK::Vec3(0);
+    const ControlInputs in = calcInputs(state, reading);
+    const RingKinematics kin = unpack(getDiscrete<Vector>(m_forces, state, m_kinematicsIndex));
+    return law.calcOutputs(in, kin, dataOf(getParameters(state)), states(state));
 }
 
 void ControllerImpl::realizeAcceleration(const State& state) const {
@@ -155,9 +165,7 @@ ControllerReport ControllerImpl::calcReport(const State& state) const {
         report.desiredAngle = held[1];
         return report;
     }
-    const ControlInputs in = calcInputs(state, toSimTK(m_cell.calcReadingWithoutNoise(state)));
-    const RingKinematics kin = unpack(getDiscrete<Vector>(m_forces, state, m_kinematicsIndex));
-    const ControlOutputs out = law.calcOutputs(in, kin, dataOf(getParameters(state)), x);
+    const ControlOutputs out = calcContinuousOutputs(state);
     report.torque = out.torque;
     report.desiredAngle = out.desiredAngle;
     return report;

@@ -31,6 +31,8 @@ public:
     void sample(SimTK::State& state) const;
 
     ControllerReport calcReport(const SimTK::State& state) const;
+    /// The continuous loop's command at `state`.
+    ControlOutputs calcContinuousOutputs(const SimTK::State& state) const;
     const SimTK::Vector& getParameters(const SimTK::State& state) const;
     SimTK::Vector& updParameters(SimTK::State& state) const;
     const Controller& controller() const { return m_controller; }

@@ -94,3 +94,25 @@ TEST(AdmittanceLaw, StartsAtRestAtTheRingCentre) {
     // at its start the desired angle is the current one: no torque
     EXPECT_NEAR(law.calcOutputs(in, k, p, x.data()).torque, 0, 1e-12);
 }
+
+TEST(ControlLaw, LawsThatSayTheyIgnoreTheForceDo) {
+    // readsForce() == false lets the controller skip the load cell: the outputs must not change
+    const PassiveLaw passive;
+    const PDLaw pd;
+    const AdmittanceLaw admittance;
+    EXPECT_FALSE(passive.readsForce());
+    EXPECT_FALSE(pd.readsForce());
+    EXPECT_TRUE(admittance.readsForce());
+    ControlInputs quiet, pushed;
+    quiet.motorAngle = pushed.motorAngle = 0.2;
+    quiet.motorSpeed = pushed.motorSpeed = -0.4;
+    pushed.force = {3, -2, 1};
+    const double p[] = {2.0, 0.3, 0.25};
+    for (const ControlLaw* law :
+         {static_cast<const ControlLaw*>(&passive), static_cast<const ControlLaw*>(&pd)}) {
+        const ControlOutputs a = law->calcOutputs(quiet, {}, p, nullptr);
+        const ControlOutputs b = law->calcOutputs(pushed, {}, p, nullptr);
+        EXPECT_EQ(a.torque, b.torque);
+        EXPECT_EQ(a.desiredAngle, b.desiredAngle);
+    }
+}

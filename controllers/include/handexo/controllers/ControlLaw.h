@@ -43,6 +43,9 @@ public:
     virtual ~ControlLaw() = default;
     /// Names of the law's tunable parameters, in the order of the `p` arrays below.
     virtual std::vector<std::string> parameterNames() const = 0;
+    /// False for a law whose outputs do not depend on ControlInputs::force (it is then left zero
+    /// and the load cell is not read).
+    virtual bool readsForce() const { return true; }
     /// Number of internal states (e.g. the admittance's virtual point position and velocity).
     virtual int stateCount() const { return 0; }
     /// Internal states at the start of a run.
@@ -64,6 +67,7 @@ public:
 class PassiveLaw : public ControlLaw {
 public:
     std::vector<std::string> parameterNames() const override { return {}; }
+    bool readsForce() const override { return false; }
     ControlOutputs calcOutputs(const ControlInputs& in, const RingKinematics&, const double*,
                                const double*) const override {
         return {0.0, in.motorAngle};
@@ -75,6 +79,7 @@ public:
 class PDLaw : public ControlLaw {
 public:
     std::vector<std::string> parameterNames() const override { return {"kp", "kd", "target"}; }
+    bool readsForce() const override { return false; }
     ControlOutputs calcOutputs(const ControlInputs& in, const RingKinematics&, const double* p,
                                const double*) const override;
 };
