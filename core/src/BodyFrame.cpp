@@ -40,48 +40,71 @@ Transform BodyFrame::calcPose(const SimTK::SimbodyMatterSubsystem& matter,
     return X_GC * m_gear.X_CA * Transform(R_AA) * m_gear.X_AB;
 }
 
+BodyPlacement BodyFrame::calcPlacement(const SimTK::SimbodyMatterSubsystem& matter,
+                                       const State& state) const {
+    const MobilizedBody& carrier = matter.getMobilizedBody(m_carrier);
+    const Transform& X_GC = carrier.getBodyTransform(state);
+    BodyPlacement at;
+    at.carrierOrigin = X_GC.p();
+    at.carrierVelocity = carrier.getBodyVelocity(state);
+    if (!m_follower) {
+        at.X_GB = X_GC;
+        return at;
+    }
+    const MobilizedBody& driver = matter.getMobilizedBody(m_gear.driver);
+    const Transform X_GA = X_GC * m_gear.X_CA;
+    at.X_GB =
+        X_GA *
+        Transform(Rotation(m_gear.ratio * driver.getOneQ(state, m_gear.driverQ), SimTK::ZAxis)) *
+        m_gear.X_AB;
+    at.axisPoint = X_GA.p();
+    at.axis = X_GA.z().asVec3();
+    at.rate = m_gear.ratio * driver.getOneU(state, m_gear.driverQ);
+    return at;
+}
+
+Vec3 BodyFrame::calcAngularVelocity(const BodyPlacement& at) const {
+    return at.carrierVelocity[0] + at.rate * at.axis;
+}
+
+Vec3 BodyFrame::calcStationVelocity(const BodyPlacement& at, const Vec3& p_B) const {
+    // the carrier's point where the station is, plus the turn about the axis
+    const Vec3 p_G = at.X_GB * p_B;
+    return at.carrierVelocity[1] + at.carrierVelocity[0] % (p_G - at.carrierOrigin) +
+           at.rate * at.axis % (p_G - at.axisPoint);
+}
+
+void BodyFrame::applyForceToStation(const SimTK::SimbodyMatterSubsystem& matter, const State& state,
+                                    const BodyPlacement& at, const Vec3& p_B, const Vec3& f_G,
+                                    SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                                    SimTK::Vector& mobilityForces) const {
+    // f_G at the point of the carrier (a spatial force about its origin, in G), as Simbody's
+    // applyForceToBodyPoint adds it
+    const Vec3 p_G = at.X_GB * p_B;
+    bodyForces[m_carrier] += SimTK::SpatialVec((p_G - at.carrierOrigin) % f_G, f_G);
+    if (!m_follower) return;
+    // virtual power f . v = f . v_C(p) + rate (a x r) . f, with r from the axis to p
+    const double moment = ~at.axis * ((p_G - at.axisPoint) % f_G);
+    matter.getMobilizedBody(m_gear.driver)
+        .applyOneMobilityForce(state, m_gear.driverQ, m_gear.ratio * moment, mobilityForces);
+}
+
 Vec3 BodyFrame::calcAngularVelocity(const SimTK::SimbodyMatterSubsystem& matter,
                                     const State& state) const {
-    const MobilizedBody& carrier = matter.getMobilizedBody(m_carrier);
-    if (!m_follower) return carrier.getBodyAngularVelocity(state);
-    const double rate =
-        m_gear.ratio * matter.getMobilizedBody(m_gear.driver).getOneU(state, m_gear.driverQ);
-    const Vec3 axis_G = carrier.getBodyRotation(state) * m_gear.X_CA.z();
-    return carrier.getBodyAngularVelocity(state) + rate * axis_G;
+    return calcAngularVelocity(calcPlacement(matter, state));
 }
 
 Vec3 BodyFrame::calcStationVelocity(const SimTK::SimbodyMatterSubsystem& matter, const State& state,
                                     const Vec3& p_B) const {
-    const MobilizedBody& carrier = matter.getMobilizedBody(m_carrier);
-    if (!m_follower) return carrier.findStationVelocityInGround(state, p_B);
-    // the carrier's point where the station is, plus the turn about the axis
-    const Transform X_GB = calcPose(matter, state);
-    const Vec3 p_G = X_GB * p_B;
-    const Transform X_GA = calcAxisFrame(matter, state);
-    const double rate =
-        m_gear.ratio * matter.getMobilizedBody(m_gear.driver).getOneU(state, m_gear.driverQ);
-    const Vec3 onCarrier =
-        carrier.findStationVelocityInGround(state, carrier.findStationAtGroundPoint(state, p_G));
-    return onCarrier + rate * X_GA.z() % (p_G - X_GA.p());
+    return calcStationVelocity(calcPlacement(matter, state), p_B);
 }
 
 void BodyFrame::applyForceToStation(const SimTK::SimbodyMatterSubsystem& matter, const State& state,
                                     const Vec3& p_B, const Vec3& f_G,
                                     SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                                     SimTK::Vector& mobilityForces) const {
-    const MobilizedBody& carrier = matter.getMobilizedBody(m_carrier);
-    if (!m_follower) {
-        carrier.applyForceToBodyPoint(state, p_B, f_G, bodyForces);
-        return;
-    }
-    // virtual power f . v = f . v_C(p) + ratio u_driver (a x r) . f, with r from the axis to p
-    const Vec3 p_G = calcPose(matter, state) * p_B;
-    const Transform X_GA = calcAxisFrame(matter, state);
-    carrier.applyForceToBodyPoint(state, carrier.findStationAtGroundPoint(state, p_G), f_G,
-                                  bodyForces);
-    const double moment = ~X_GA.z() * ((p_G - X_GA.p()) % f_G);
-    matter.getMobilizedBody(m_gear.driver)
-        .applyOneMobilityForce(state, m_gear.driverQ, m_gear.ratio * moment, mobilityForces);
+    applyForceToStation(matter, state, calcPlacement(matter, state), p_B, f_G, bodyForces,
+                        mobilityForces);
 }
 
 double reflectedInertia(const GearFollower& gear) {

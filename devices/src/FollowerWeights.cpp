@@ -11,8 +11,9 @@ void FollowerWeights::calcForce(const SimTK::State& state,
                                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobilityForces) const {
     for (const BodyFrame& f : m_followers) {
         const SimTK::MassProperties& mass = f.gear().mass;
-        f.applyForceToStation(m_matter, state, mass.getMassCenter(), mass.getMass() * m_gravity,
-                              bodyForces, mobilityForces);
+        f.applyForceToStation(m_matter, state, f.calcPlacement(m_matter, state),
+                              mass.getMassCenter(), mass.getMass() * m_gravity, bodyForces,
+                              mobilityForces);
     }
 }
 

@@ -51,26 +51,28 @@ const RingBushingImpl::Evaluated& RingBushingImpl::evaluate(const State& state) 
 
 RingBushingImpl::Kinematics RingBushingImpl::calcKinematics(const State& state) const {
     Kinematics k;
-    k.X_GR = m_ring.calcPose(m_matter, state);
-    k.X_GP = m_finger.calcPose(m_matter, state);
+    k.ring = m_ring.calcPlacement(m_matter, state);
+    k.finger = m_finger.calcPlacement(m_matter, state);
+    const Transform& X_GR = k.ring.X_GB;
+    const Transform& X_GP = k.finger.X_GB;
     k.p_PS = getFingerStation(state);
-    const SimTK::Vec3 p_GS = k.X_GP * k.p_PS, p_GR = k.X_GR * m_X_RF.p();
+    const SimTK::Vec3 p_GS = X_GP * k.p_PS, p_GR = X_GR * m_X_RF.p();
     const SimTK::Vec3 r_G = p_GS - p_GR;
-    k.X_GF = calcRingFrame(state, k.X_GR, k.X_GP);
+    k.X_GF = calcRingFrame(state, X_GR, X_GP);
     const SimTK::Rotation& R_GF = k.X_GF.R();
     k.d = ~R_GF * r_G;
-    const SimTK::Vec3 v_GS = m_finger.calcStationVelocity(m_matter, state, k.p_PS);
-    const SimTK::Vec3 v_GR = m_ring.calcStationVelocity(m_matter, state, m_X_RF.p());
-    const SimTK::Vec3 w_GF = m_frameOnFinger ? m_finger.calcAngularVelocity(m_matter, state)
-                                             : m_ring.calcAngularVelocity(m_matter, state);
+    const SimTK::Vec3 v_GS = m_finger.calcStationVelocity(k.finger, k.p_PS);
+    const SimTK::Vec3 v_GR = m_ring.calcStationVelocity(k.ring, m_X_RF.p());
+    const SimTK::Vec3 w_GF = m_frameOnFinger ? m_finger.calcAngularVelocity(k.finger)
+                                             : m_ring.calcAngularVelocity(k.ring);
     // rate seen from the frame: relative velocity less the frame's rotation
     k.dDot = ~R_GF * (v_GS - v_GR - w_GF % r_G);
     // the two application points: on the frame's body, the point coincident with the other one
     if (m_frameOnFinger) {
         k.onRing = m_X_RF.p();
-        k.onFinger = ~k.X_GP * p_GR;
+        k.onFinger = ~X_GP * p_GR;
     } else {
-        k.onRing = ~k.X_GR * p_GS;
+        k.onRing = ~X_GR * p_GS;
         k.onFinger = k.p_PS;
     }
     return k;
@@ -80,8 +82,10 @@ void RingBushingImpl::calcForce(const State& state, Vector_<SpatialVec>& bodyFor
                                 Vector_<SimTK::Vec3>&, Vector& mobilityForces) const {
     const Evaluated& e = evaluate(state);
     const SimTK::Vec3 f_G = e.k.X_GF.R() * e.f_F;
-    m_ring.applyForceToStation(m_matter, state, e.k.onRing, f_G, bodyForces, mobilityForces);
-    m_finger.applyForceToStation(m_matter, state, e.k.onFinger, -f_G, bodyForces, mobilityForces);
+    m_ring.applyForceToStation(m_matter, state, e.k.ring, e.k.onRing, f_G, bodyForces,
+                               mobilityForces);
+    m_finger.applyForceToStation(m_matter, state, e.k.finger, e.k.onFinger, -f_G, bodyForces,
+                                 mobilityForces);
 }
 
 Real RingBushingImpl::calcPotentialEnergy(const State& state) const {

@@ -36,12 +36,12 @@ public:
 
 private:
     struct Kinematics {
-        SimTK::Transform X_GR, X_GP;  // the ring body and the finger body
-        SimTK::Transform X_GF;        // the bushing frame, origin at the ring centre
-        SimTK::Vec3 p_PS;             // finger station in P
-        SimTK::Vec3 onRing;           // where f acts on R, in R
-        SimTK::Vec3 onFinger;         // where -f acts on P, in P
-        SimTK::Vec3 d, dDot;          // in F
+        BodyPlacement ring, finger;  // the ring body and the finger body
+        SimTK::Transform X_GF;       // the bushing frame, origin at the ring centre
+        SimTK::Vec3 p_PS;            // finger station in P
+        SimTK::Vec3 onRing;          // where f acts on R, in R
+        SimTK::Vec3 onFinger;        // where -f acts on P, in P
+        SimTK::Vec3 d, dDot;         // in F
     };
     Kinematics calcKinematics(const SimTK::State& state) const;
     // the kinematics and eq. 2's force (in F), computed once per realized velocity state (the

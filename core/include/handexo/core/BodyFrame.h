@@ -24,6 +24,16 @@ struct GearFollower {
     SimTK::MassProperties mass{0, SimTK::Vec3(0), SimTK::Inertia(0)};  ///< about Bo, in B
 };
 
+/// Where a body is and how it moves at one state, computed once for several station queries
+/// (state realized to Velocity).
+struct BodyPlacement {
+    SimTK::Transform X_GB;         ///< the body's pose
+    SimTK::Vec3 carrierOrigin{0};  ///< the mobilized body's (or carrier's) origin in G
+    SimTK::SpatialVec carrierVelocity{SimTK::Vec3(0), SimTK::Vec3(0)};  ///< its w and v, in G
+    SimTK::Vec3 axisPoint{0}, axis{0};  ///< a follower's axis in G (point, unit direction)
+    double rate = 0;                    ///< a follower's turning rate about it, rad/s
+};
+
 class BodyFrame {
 public:
     /// A Simbody mobilized body (ground included).
@@ -58,6 +68,16 @@ public:
     void applyForceToStation(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& state,
                              const SimTK::Vec3& p_B, const SimTK::Vec3& f_G,
                              SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                             SimTK::Vector& mobilityForces) const;
+
+    /// The placement at `state` (Velocity), and the same queries from it.
+    BodyPlacement calcPlacement(const SimTK::SimbodyMatterSubsystem& matter,
+                                const SimTK::State& state) const;
+    SimTK::Vec3 calcAngularVelocity(const BodyPlacement& at) const;
+    SimTK::Vec3 calcStationVelocity(const BodyPlacement& at, const SimTK::Vec3& p_B) const;
+    void applyForceToStation(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& state,
+                             const BodyPlacement& at, const SimTK::Vec3& p_B,
+                             const SimTK::Vec3& f_G, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                              SimTK::Vector& mobilityForces) const;
 
 private:
