@@ -109,7 +109,7 @@ SimTK::UIndex SystemBuilder::uIndex(const SimTK::State& state, const std::string
 
 double SystemBuilder::getCoordinateValue(const SimTK::State& state, const std::string& name) const {
     const CoordinateInfo& c = coordinate(name);
-    if (c.isFollower()) return c.ratio * getCoordinateValue(state, c.follows);
+    if (c.isFollower()) return c.ratio * getCoordinateValue(state, c.follows) + 0.0;  // no -0
     return m_matter.getMobilizedBody(c.body).getOneQ(state, c.qInMobilizer);
 }
 

@@ -203,6 +203,19 @@ void GearTrain::describe(const Model& model, const SimTK::State& state, nlohmann
     out["meshes"] = meshes;
     out["form"] = spec().form;
     out["coordinates"] = coordinates();
+    // a reduced train's followers: what each adds to the driver's moment of inertia
+    const SystemBuilder& built = model.built();
+    nlohmann::json followers = nlohmann::json::array();
+    for (const auto& name : coordinates()) {
+        const CoordinateInfo& c = built.coordinate(name);
+        if (!c.isFollower()) continue;
+        followers.push_back(
+            {{"body", c.followerBody},
+             {"coordinate", name},
+             {"ratio", c.ratio},
+             {"reflected_inertia", reflectedInertia(built.frame(c.followerBody).gear())}});
+    }
+    if (!followers.empty()) out["followers"] = followers;
     out["independent_dofs"] = calcIndependentDofs(model, state);
 }
 

@@ -160,6 +160,13 @@ TEST(GearTrain, ReducedFormHasOneMobilityAndNoConstraint) {
     EXPECT_TRUE(built.frame("thumb_part").isFollower());
     EXPECT_EQ(built.coordinate("thumb_angle").follows, "motor_angle");
     EXPECT_EQ(built.coordinate("thumb_angle").ratio, 1.0);  // (-1) * (-1) through the chain
+    // the index part's moment of inertia about its own axis: I_yy + m r^2 (ratio^2 = 1)
+    const auto& followers = summary["constraints"][0]["followers"];
+    ASSERT_EQ(followers.size(), 2u);
+    EXPECT_EQ(followers[0]["body"], "index_part");
+    EXPECT_NEAR(followers[0]["reflected_inertia"].get<double>(), 5.56e-5 + 0.0295 * 0.02 * 0.02,
+                1e-15);
+    EXPECT_EQ(summary["coordinates"][1]["follows"]["coordinate"], "motor_angle");
     EXPECT_THROW(built.bodyIndex("index_part"), std::logic_error);
     EXPECT_THROW(built.uIndex(m.initialState(), "index_angle"), std::logic_error);
 }

@@ -104,6 +104,52 @@ TEST(RingBushing, EnergyIsConservedWithTheDissipationCounted) {
     EXPECT_GT(dissipated, 0.1 * (0.5 * 2.9e-6 * 9)) << "the dampers should have taken energy";
 }
 
+TEST(RingBushing, EnergyIsConservedOnAGearedRing) {
+    // the ring on a geared follower (GearTrain form="reduced"): its force reaches the driver
+    // through the gears, the follower's inertia and weight through the driver
+    const auto r = test::deviceRegistry();
+    const std::string xml = test::modelXml(
+        "<Gravity name=\"g\" acceleration=\"0 -9.81 0\"/>\n"
+        "<Body name=\"drive\" mass=\"0.005\" inertia=\"1e-7 1e-7 2e-7 0 0 0\"/>\n"
+        "<PinJoint name=\"drive_pin\" parent=\"ground\" child=\"drive\" "
+        "location_in_parent=\"-0.02 0.02 0\" axis=\"0 0 1\" coordinate=\"theta\"/>\n"
+        "<Body name=\"ring\" mass=\"0.03\" center_of_mass=\"0.02 0 0\" "
+        "inertia=\"6e-6 5.6e-5 5.6e-5 0 0 0\"/>\n"
+        "<PinJoint name=\"gear\" parent=\"ground\" child=\"ring\" location_in_parent=\"-0.01 "
+        "0.02 0\" axis=\"0 0 1\" coordinate=\"phi\"/>\n"
+        "<GearTrain name=\"gears\" form=\"reduced\">\n"
+        "  <Mesh driver=\"theta\" driven=\"phi\" ratio=\"-1.5\"/>\n"
+        "</GearTrain>\n"
+        "<Body name=\"finger\" mass=\"0.0155\" center_of_mass=\"0.02 0 0\" "
+        "inertia=\"6.5e-7 2.9e-6 2.8e-6 0 0 0\"/>\n"
+        "<PinJoint name=\"mcp\" parent=\"ground\" child=\"finger\" axis=\"0.1 0 1\"/>\n"
+        "<RingBushing name=\"bushing\" ring_body=\"ring\" finger_body=\"finger\" "
+        "ring_location=\"0.04 -0.02 0\" ring_orientation_deg=\"5 0 10\"/>");
+    Model m(readModelString(xml, r), r);
+    ASSERT_TRUE(m.built().frame("ring").isFollower());
+    const auto handle = m.findComponentAs<RingBushing>("bushing")->bind(m);
+    SimTK::State s = m.initialState();
+    s.updU()[m.built().uIndex(s, "mcp")] = 3.0;  // flick the finger
+    SimTK::RungeKuttaMersonIntegrator integrator(m.system());
+    integrator.setAccuracy(1e-10);
+    SimTK::TimeStepper stepper(m.system(), integrator);
+    stepper.initialize(s);
+    auto total = [&](const SimTK::State& x) {
+        m.system().realize(x, SimTK::Stage::Acceleration);
+        return m.system().calcEnergy(x) + handle.calcOutputs(x).dissipatedEnergy;
+    };
+    const double e0 = total(integrator.getState());
+    double turned = 0;
+    for (int k = 1; k <= 50; ++k) {
+        stepper.stepTo(0.01 * k);
+        EXPECT_NEAR(total(integrator.getState()), e0, 1e-6 * std::abs(e0)) << "t = " << 0.01 * k;
+        turned =
+            std::max(turned, std::abs(m.built().getCoordinateValue(integrator.getState(), "phi")));
+    }
+    EXPECT_GT(turned, 0.01) << "the finger should have turned the geared ring";
+    EXPECT_GT(handle.calcOutputs(integrator.getState()).dissipatedEnergy, 0);
+}
+
 TEST(RingBushing, StiffnessAndDampingAreStateParameters) {
     const auto r = test::deviceRegistry();
     Model m(readModelString(test::modelXml(kRingOnPin), r), r);
