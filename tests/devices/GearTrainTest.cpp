@@ -9,6 +9,46 @@
 
 using namespace handexo;
 
+namespace {
+std::string withForm(const std::string& xml, const std::string& form) {
+    std::string out = xml;
+    out.replace(out.find("<GearTrain name=\"gears\">"), 24,
+                "<GearTrain name=\"gears\" form=\"" + form + "\">");
+    return out;
+}
+
+// motor angle and the two driven angles over 0.5 s from the motor turning at 1 rad/s (gravity
+// swings the off-axis centres of mass), and the energy drift
+struct Swing {
+    std::vector<double> angles;  // motor, index, thumb at each 10 ms
+    double energy0 = 0, energyDrift = 0;
+};
+Swing swing(const Model& m) {
+    const SystemBuilder& built = m.built();
+    SimTK::State s = m.initialState();
+    for (const char* c : {"motor_angle", "index_angle", "thumb_angle"}) {
+        const CoordinateInfo& info = built.coordinate(c);
+        if (!info.isFollower()) s.updU()[built.uIndex(s, c)] = c[0] == 'i' ? -1.0 : 1.0;
+    }
+    SimTK::RungeKuttaMersonIntegrator integrator(m.system());
+    integrator.setAccuracy(1e-10);
+    integrator.setConstraintTolerance(1e-12);
+    SimTK::TimeStepper stepper(m.system(), integrator);
+    stepper.initialize(s);
+    const double energy0 = m.system().calcEnergy(integrator.getState());
+    Swing out;
+    out.energy0 = energy0;
+    for (int k = 1; k <= 50; ++k) {
+        stepper.stepTo(0.01 * k);
+        const SimTK::State& x = integrator.getState();
+        for (const char* c : {"motor_angle", "index_angle", "thumb_angle"})
+            out.angles.push_back(built.getCoordinateValue(x, c));
+        out.energyDrift = std::max(out.energyDrift, std::abs(m.system().calcEnergy(x) - energy0));
+    }
+    return out;
+}
+}  // namespace
+
 TEST(GearTrain, LeavesOneIndependentDegreeOfFreedom) {
     const auto r = test::deviceRegistry();
     Model m(readModelString(test::threeGears(), r), r);
@@ -22,35 +62,20 @@ TEST(GearTrain, LeavesOneIndependentDegreeOfFreedom) {
 TEST(GearTrain, CouplingHoldsExactlyOverAForwardSimulation) {
     const auto r = test::deviceRegistry();
     Model m(readModelString(test::threeGears(), r), r);
-    const SystemBuilder& built = m.built();
-    SimTK::State s = m.initialState();
-    const SimTK::QIndex q0 = built.qIndex(s, "motor_angle"), q1 = built.qIndex(s, "index_angle"),
-                        q2 = built.qIndex(s, "thumb_angle");
-    // start the train moving: motor +1 rad/s, projected onto the constraints
-    s.updU()[built.uIndex(s, "motor_angle")] = 1.0;
-    s.updU()[built.uIndex(s, "index_angle")] = -1.0;
-    s.updU()[built.uIndex(s, "thumb_angle")] = 1.0;
-    m.system().realize(s, SimTK::Stage::Velocity);
-    SimTK::RungeKuttaMersonIntegrator integrator(m.system());
-    integrator.setAccuracy(1e-10);
-    integrator.setConstraintTolerance(1e-12);
-    SimTK::TimeStepper stepper(m.system(), integrator);
-    stepper.initialize(s);
-    const double energy0 = m.system().calcEnergy(integrator.getState());
+    // the train moving: motor +1 rad/s, index -1, thumb +1, as the constraints require
+    const Swing run = swing(m);
     double maxError = 0, maxAngle = 0;
-    for (int k = 1; k <= 100; ++k) {
-        stepper.stepTo(0.01 * k);
-        const SimTK::State& x = integrator.getState();
-        const double t = x.getQ()[q0];
+    for (std::size_t k = 0; k + 2 < run.angles.size(); k += 3) {
+        const double t = run.angles[k];
         // motor +t, index part -t, thumb part +t
-        maxError = std::max({maxError, std::abs(x.getQ()[q1] + t), std::abs(x.getQ()[q2] - t)});
+        maxError =
+            std::max({maxError, std::abs(run.angles[k + 1] + t), std::abs(run.angles[k + 2] - t)});
         maxAngle = std::max(maxAngle, std::abs(t));
     }
     EXPECT_LT(maxError, 1e-9);
     EXPECT_GT(maxAngle, 0.1) << "the gears should have turned";
     // no dissipation: the coupled train conserves energy
-    EXPECT_NEAR(m.system().calcEnergy(integrator.getState()), energy0,
-                1e-8 * std::abs(energy0) + 1e-12);
+    EXPECT_LT(run.energyDrift, 1e-8 * std::abs(run.energy0) + 1e-12);
 }
 
 TEST(GearTrain, ReportsUnknownCoordinatesAtTheMeshLine) {
@@ -87,67 +112,14 @@ TEST(GearTrain, ReportsCoordinatesNoJointHas) {
 
 TEST(GearTrain, LinearFormMovesExactlyAsTheCoordinateCoupler) {
     const auto r = test::deviceRegistry();
-    std::string linearXml = test::threeGears();
-    linearXml.replace(linearXml.find("<GearTrain name=\"gears\">"), 24,
-                      "<GearTrain name=\"gears\" form=\"linear\">");
     Model coupler(readModelString(test::threeGears(), r), r);
-    Model linear(readModelString(linearXml, r), r);
-    std::vector<double> end;
-    for (const Model* m : {&coupler, &linear}) {
-        SimTK::State s = m->initialState();
-        s.updU()[m->built().uIndex(s, "motor_angle")] = 1.0;
-        s.updU()[m->built().uIndex(s, "index_angle")] = -1.0;
-        s.updU()[m->built().uIndex(s, "thumb_angle")] = 1.0;
-        SimTK::RungeKuttaMersonIntegrator integrator(m->system());
-        integrator.setAccuracy(1e-10);
-        SimTK::TimeStepper stepper(m->system(), integrator);
-        stepper.initialize(s);
-        stepper.stepTo(0.5);
-        for (int i = 0; i < 3; ++i) end.push_back(integrator.getState().getQ()[i]);
-    }
-    for (int i = 0; i < 3; ++i) EXPECT_NEAR(end[i], end[3 + i], 1e-9) << i;
-    EXPECT_GT(std::abs(end[0]), 0.1);
+    Model linear(readModelString(withForm(test::threeGears(), "linear"), r), r);
+    const Swing a = swing(coupler), b = swing(linear);
+    ASSERT_EQ(a.angles.size(), b.angles.size());
+    for (std::size_t i = 0; i < a.angles.size(); ++i) EXPECT_NEAR(a.angles[i], b.angles[i], 1e-9);
+    EXPECT_GT(std::abs(a.angles.back()), 0.1);
     EXPECT_EQ(summarizeModel(linear)["independent_dofs_exoskeleton"], 1);
 }
-
-namespace {
-std::string withForm(const std::string& xml, const std::string& form) {
-    std::string out = xml;
-    out.replace(out.find("<GearTrain name=\"gears\">"), 24,
-                "<GearTrain name=\"gears\" form=\"" + form + "\">");
-    return out;
-}
-
-// motor angle and the two driven angles over 0.5 s from the motor turning at 1 rad/s (gravity
-// swings the off-axis centres of mass), and the energy drift
-struct Swing {
-    std::vector<double> angles;
-    double energyDrift = 0;
-};
-Swing swing(const Model& m) {
-    const SystemBuilder& built = m.built();
-    SimTK::State s = m.initialState();
-    for (const char* c : {"motor_angle", "index_angle", "thumb_angle"}) {
-        const CoordinateInfo& info = built.coordinate(c);
-        if (!info.isFollower()) s.updU()[built.uIndex(s, c)] = c[0] == 'i' ? -1.0 : 1.0;
-    }
-    SimTK::RungeKuttaMersonIntegrator integrator(m.system());
-    integrator.setAccuracy(1e-10);
-    integrator.setConstraintTolerance(1e-12);
-    SimTK::TimeStepper stepper(m.system(), integrator);
-    stepper.initialize(s);
-    const double energy0 = m.system().calcEnergy(integrator.getState());
-    Swing out;
-    for (int k = 1; k <= 50; ++k) {
-        stepper.stepTo(0.01 * k);
-        const SimTK::State& x = integrator.getState();
-        for (const char* c : {"motor_angle", "index_angle", "thumb_angle"})
-            out.angles.push_back(built.getCoordinateValue(x, c));
-        out.energyDrift = std::max(out.energyDrift, std::abs(m.system().calcEnergy(x) - energy0));
-    }
-    return out;
-}
-}  // namespace
 
 TEST(GearTrain, ReducedFormHasOneMobilityAndNoConstraint) {
     const auto r = test::deviceRegistry();

@@ -18,6 +18,32 @@ const char* kRingOnPin =
     "<PinJoint name=\"mcp\" parent=\"ground\" child=\"finger\" axis=\"0 0 1\"/>\n"
     "<RingBushing name=\"bushing\" ring_body=\"ring\" finger_body=\"finger\" "
     "ring_location=\"0.03 0 0\" ring_orientation_deg=\"0 0 30\"/>";
+
+// Flicks the finger (its mcp at 3 rad/s) and integrates 0.5 s, expecting the energy of the
+// system plus what the bushing dissipated to stay put; returns the dissipated energy and the
+// largest |value| of coordinate `watched`.
+std::pair<double, double> expectEnergyBalance(const Model& m, const std::string& watched) {
+    const auto handle = m.findComponentAs<RingBushing>("bushing")->bind(m);
+    SimTK::State s = m.initialState();
+    s.updU()[m.built().uIndex(s, "mcp")] = 3.0;
+    SimTK::RungeKuttaMersonIntegrator integrator(m.system());
+    integrator.setAccuracy(1e-10);
+    SimTK::TimeStepper stepper(m.system(), integrator);
+    stepper.initialize(s);
+    auto total = [&](const SimTK::State& x) {
+        m.system().realize(x, SimTK::Stage::Acceleration);
+        return m.system().calcEnergy(x) + handle.calcOutputs(x).dissipatedEnergy;
+    };
+    const double e0 = total(integrator.getState());
+    double largest = 0;
+    for (int k = 1; k <= 50; ++k) {
+        stepper.stepTo(0.01 * k);
+        EXPECT_NEAR(total(integrator.getState()), e0, 1e-6 * std::abs(e0)) << "t = " << 0.01 * k;
+        largest = std::max(largest,
+                           std::abs(m.built().getCoordinateValue(integrator.getState(), watched)));
+    }
+    return {handle.calcOutputs(integrator.getState()).dissipatedEnergy, largest};
+}
 }  // namespace
 
 TEST(RingBushing, StartsUndeflectedAtTheAssembly) {
@@ -83,25 +109,9 @@ TEST(RingBushing, EnergyIsConservedWithTheDissipationCounted) {
         "<RingBushing name=\"bushing\" ring_body=\"ring\" finger_body=\"finger\" "
         "ring_location=\"0.04 -0.02 0\" ring_orientation_deg=\"5 0 10\"/>");
     Model m(readModelString(xml, r), r);
-    const auto handle = m.findComponentAs<RingBushing>("bushing")->bind(m);
-    SimTK::State s = m.initialState();
-    s.updU()[1] = 3.0;  // flick the finger
-    SimTK::RungeKuttaMersonIntegrator integrator(m.system());
-    integrator.setAccuracy(1e-10);
-    SimTK::TimeStepper stepper(m.system(), integrator);
-    stepper.initialize(s);
-    auto total = [&](const SimTK::State& x) {
-        m.system().realize(x, SimTK::Stage::Acceleration);
-        return m.system().calcEnergy(x) + handle.calcOutputs(x).dissipatedEnergy;
-    };
-    const double e0 = total(integrator.getState());
-    double dissipated = 0;
-    for (int k = 1; k <= 50; ++k) {
-        stepper.stepTo(0.01 * k);
-        EXPECT_NEAR(total(integrator.getState()), e0, 1e-6 * std::abs(e0)) << "t = " << 0.01 * k;
-        dissipated = handle.calcOutputs(integrator.getState()).dissipatedEnergy;
-    }
+    const auto [dissipated, turned] = expectEnergyBalance(m, "gear");
     EXPECT_GT(dissipated, 0.1 * (0.5 * 2.9e-6 * 9)) << "the dampers should have taken energy";
+    EXPECT_GT(turned, 0.01) << "the finger should have turned the ring";
 }
 
 TEST(RingBushing, EnergyIsConservedOnAGearedRing) {
@@ -127,27 +137,9 @@ TEST(RingBushing, EnergyIsConservedOnAGearedRing) {
         "ring_location=\"0.04 -0.02 0\" ring_orientation_deg=\"5 0 10\"/>");
     Model m(readModelString(xml, r), r);
     ASSERT_TRUE(m.built().frame("ring").isFollower());
-    const auto handle = m.findComponentAs<RingBushing>("bushing")->bind(m);
-    SimTK::State s = m.initialState();
-    s.updU()[m.built().uIndex(s, "mcp")] = 3.0;  // flick the finger
-    SimTK::RungeKuttaMersonIntegrator integrator(m.system());
-    integrator.setAccuracy(1e-10);
-    SimTK::TimeStepper stepper(m.system(), integrator);
-    stepper.initialize(s);
-    auto total = [&](const SimTK::State& x) {
-        m.system().realize(x, SimTK::Stage::Acceleration);
-        return m.system().calcEnergy(x) + handle.calcOutputs(x).dissipatedEnergy;
-    };
-    const double e0 = total(integrator.getState());
-    double turned = 0;
-    for (int k = 1; k <= 50; ++k) {
-        stepper.stepTo(0.01 * k);
-        EXPECT_NEAR(total(integrator.getState()), e0, 1e-6 * std::abs(e0)) << "t = " << 0.01 * k;
-        turned =
-            std::max(turned, std::abs(m.built().getCoordinateValue(integrator.getState(), "phi")));
-    }
+    const auto [dissipated, turned] = expectEnergyBalance(m, "phi");
+    EXPECT_GT(dissipated, 0);
     EXPECT_GT(turned, 0.01) << "the finger should have turned the geared ring";
-    EXPECT_GT(handle.calcOutputs(integrator.getState()).dissipatedEnergy, 0);
 }
 
 TEST(RingBushing, StiffnessAndDampingAreStateParameters) {
