@@ -22,14 +22,14 @@ void Marker::connect(ConnectContext& context) {
 }
 
 void Marker::addToSystem(SystemBuilder& builder) const {
-    builder.addStation({name(), builder.bodyIndex(spec().body), toVec3(spec().location)});
+    // a marker may sit on a geared follower too: it then has no mobilized body of its own
+    const BodyFrame& frame = builder.frame(spec().body);
+    builder.addStation({name(), frame.isFollower() ? SimTK::MobilizedBodyIndex() : frame.carrier(),
+                        toVec3(spec().location), spec().body});
 }
 
 void Marker::describe(const Model& model, const SimTK::State& state, nlohmann::json& out) const {
-    const StationInfo& s = model.built().station(name());
-    const SimTK::Vec3 p =
-        model.built().matter().getMobilizedBody(s.body).findStationLocationInGround(state,
-                                                                                    s.location);
+    const SimTK::Vec3 p = model.built().calcStationLocation(state, name());
     out["location_in_ground"] = {p[0], p[1], p[2]};
 }
 

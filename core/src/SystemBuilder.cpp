@@ -35,9 +35,10 @@ SimTK::MobilizedBodyIndex SystemBuilder::bodyIndex(const std::string& name) cons
         std::string train;
         for (const auto& c : m_coordinates)
             if (c.followerBody == name) train = gearOwner(c.name);
-        throw std::logic_error("body '" + name + "' follows its gear train '" + train +
-                               "' (form=\"reduced\") and is no Simbody body: only ring bushings "
-                               "and controllers can use it (use form=\"linear\" otherwise)");
+        throw std::logic_error(
+            "body '" + name + "' follows its gear train '" + train +
+            "' (form=\"reduced\") and is no Simbody body: only ring bushings, markers "
+            "and controllers can use it (use form=\"linear\" otherwise)");
     }
     throw std::out_of_range("no body '" + name + "' in the system");
 }
@@ -121,6 +122,12 @@ double SystemBuilder::getCoordinateSpeed(const SimTK::State& state, const std::s
 
 void SystemBuilder::addStation(StationInfo info) {
     m_stations.push_back(std::move(info));
+}
+
+SimTK::Vec3 SystemBuilder::calcStationLocation(const SimTK::State& state,
+                                               const std::string& name) const {
+    const StationInfo& s = station(name);
+    return frame(s.bodyName).calcPose(m_matter, state) * s.location;
 }
 
 const StationInfo& SystemBuilder::station(const std::string& name) const {

@@ -143,6 +143,22 @@ TEST(GearTrain, ReducedFormHasOneMobilityAndNoConstraint) {
     EXPECT_THROW(built.uIndex(m.initialState(), "index_angle"), std::logic_error);
 }
 
+TEST(GearTrain, AMarkerOnAFollowerTurnsWithIt) {
+    const auto r = test::deviceRegistry();
+    Model m(readModelString(withForm(test::threeGears("<Marker name=\"tip\" body=\"index_part\" "
+                                                      "location=\"0.03 0 0\"/>\n"),
+                                     "reduced"),
+                            r),
+            r);
+    SimTK::State s = m.initialState();
+    s.updQ()[m.built().qIndex(s, "motor_angle")] = 0.3;  // the index part turns by -0.3 about y
+    m.system().realize(s, SimTK::Stage::Position);
+    const SimTK::Vec3 p = m.built().calcStationLocation(s, "tip");
+    const SimTK::Vec3 expected = SimTK::Rotation(-0.3, SimTK::YAxis) * SimTK::Vec3(0.03, 0, 0);
+    EXPECT_LT((p - expected).norm(), 1e-15);
+    EXPECT_FALSE(m.built().station("tip").body.isValid());
+}
+
 TEST(GearTrain, ReducedFormMovesExactlyAsTheConstrainedForm) {
     // gravity lies in the gears' plane, so the followers' weights turn the train: their
     // reflected inertia and their weight through the gears must reproduce the constrained motion

@@ -45,8 +45,9 @@ struct CoordinateInfo {
 /// A named point fixed on a body.
 struct StationInfo {
     std::string name;
-    SimTK::MobilizedBodyIndex body;
-    SimTK::Vec3 location;  ///< p_BS, m, in the body frame
+    SimTK::MobilizedBodyIndex body;  ///< its mobilized body (invalid on a geared follower)
+    SimTK::Vec3 location;            ///< p_BS, m, in the body frame
+    std::string bodyName;            ///< the body it is on (a mobilized body or a follower)
 };
 
 class SystemBuilder {
@@ -101,6 +102,8 @@ public:
     void addStation(StationInfo info);
     const StationInfo& station(const std::string& name) const;
     const std::vector<StationInfo>& stations() const { return m_stations; }
+    /// Where station `name` is in ground, m (state realized to Position), on any kind of body.
+    SimTK::Vec3 calcStationLocation(const SimTK::State& state, const std::string& name) const;
 
     /// Simbody elements a component added, under the component's name. For a Force::Custom, pass
     /// its implementation too: Simbody hides it, and devices reach their own element through it.
