@@ -4,7 +4,8 @@
 /// bodies. A geared follower is not: it turns about an axis fixed on a carrier body by a fixed
 /// multiple of one coordinate of another body (the driver), q_follower = ratio * q_driver, so a
 /// gear train costs no constraint (GearTrain form="reduced"). Components that touch bodies (ring
-/// bushings, controllers) go through a BodyFrame and work with either kind.
+/// bushings, markers, controllers) go through a BodyFrame and work with either kind; muscle paths
+/// and joints need mobilized bodies.
 ///
 /// Frames: G ground, C the carrier's body frame, A the follower's axis frame on C (it turns about
 /// A's z), B the follower's body frame. X_GB = X_GC * X_CA * Rz(ratio * q_driver) * X_AB.
