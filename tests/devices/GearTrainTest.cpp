@@ -210,6 +210,16 @@ TEST(GearTrain, ReducedFormReportsALoopAndAMotorOnAFollower) {
         test::inputErrorOf([&] { Model m(readModelString(twice, r, "g.xml"), r); });
     EXPECT_NE(message.find("coordinate 'thumb_angle' is driven by two meshes"), std::string::npos)
         << message;
+    // a ring of meshes: no gear is independent
+    std::string ring = withForm(test::threeGears(), "reduced");
+    ring.replace(ring.find("</GearTrain>"), 12,
+                 "  <Mesh driver=\"thumb_angle\" driven=\"motor_angle\"/>\n</GearTrain>");
+    const std::string loop =
+        test::inputErrorOf([&] { Model m(readModelString(ring, r, "g.xml"), r); });
+    EXPECT_NE(loop.find("GearTrain 'gears': form=\"reduced\": the meshes driving"),
+              std::string::npos)
+        << loop;
+    EXPECT_NE(loop.find("form a loop"), std::string::npos) << loop;
     const std::string motor = withForm(test::threeGears("<Motor name=\"motor\" "
                                                         "coordinate=\"index_angle\"/>\n"),
                                        "reduced");
