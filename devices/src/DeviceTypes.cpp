@@ -9,8 +9,9 @@
 namespace handexo {
 
 void registerDeviceTypes(Registry& r) {
-    r.add<GearTrainSpec, GearTrain>("meshing gears coupled by coordinate constraints",
-                                    GearTrain::attributes());
+    r.add<GearTrainSpec, GearTrain>(
+        "meshing gears: coordinate constraints, or one mobility that the driven gears follow",
+        GearTrain::attributes());
     r.add<MotorSpec, Motor>("servo torque with limit, damping and friction", Motor::attributes());
     r.add<RingBushingSpec, RingBushing>("tri-directional spring-damper between ring and finger",
                                         RingBushing::attributes());
