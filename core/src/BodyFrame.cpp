@@ -32,12 +32,15 @@ Transform BodyFrame::calcAxisFrame(const SimTK::SimbodyMatterSubsystem& matter,
     return matter.getMobilizedBody(m_carrier).getBodyTransform(state) * m_gear.X_CA;
 }
 
+Transform BodyFrame::followerPose(const Transform& X_GC, double angle) const {
+    return X_GC * m_gear.X_CA * Transform(Rotation(angle, SimTK::ZAxis)) * m_gear.X_AB;
+}
+
 Transform BodyFrame::calcPose(const SimTK::SimbodyMatterSubsystem& matter,
                               const State& state) const {
     const Transform& X_GC = matter.getMobilizedBody(m_carrier).getBodyTransform(state);
     if (!m_follower) return X_GC;
-    const Rotation R_AA(calcFollowerAngle(matter, state), SimTK::ZAxis);
-    return X_GC * m_gear.X_CA * Transform(R_AA) * m_gear.X_AB;
+    return followerPose(X_GC, calcFollowerAngle(matter, state));
 }
 
 BodyPlacement BodyFrame::calcPlacement(const SimTK::SimbodyMatterSubsystem& matter,
@@ -53,25 +56,22 @@ BodyPlacement BodyFrame::calcPlacement(const SimTK::SimbodyMatterSubsystem& matt
     }
     const MobilizedBody& driver = matter.getMobilizedBody(m_gear.driver);
     const Transform X_GA = X_GC * m_gear.X_CA;
-    at.X_GB =
-        X_GA *
-        Transform(Rotation(m_gear.ratio * driver.getOneQ(state, m_gear.driverQ), SimTK::ZAxis)) *
-        m_gear.X_AB;
+    at.X_GB = followerPose(X_GC, m_gear.ratio * driver.getOneQ(state, m_gear.driverQ));
     at.axisPoint = X_GA.p();
     at.axis = X_GA.z().asVec3();
     at.rate = m_gear.ratio * driver.getOneU(state, m_gear.driverQ);
     return at;
 }
 
-Vec3 BodyFrame::calcAngularVelocity(const BodyPlacement& at) const {
-    return at.carrierVelocity[0] + at.rate * at.axis;
+Vec3 BodyPlacement::angularVelocity() const {
+    return carrierVelocity[0] + rate * axis;
 }
 
-Vec3 BodyFrame::calcStationVelocity(const BodyPlacement& at, const Vec3& p_B) const {
+Vec3 BodyPlacement::stationVelocity(const Vec3& p_B) const {
     // the carrier's point where the station is, plus the turn about the axis
-    const Vec3 p_G = at.X_GB * p_B;
-    return at.carrierVelocity[1] + at.carrierVelocity[0] % (p_G - at.carrierOrigin) +
-           at.rate * at.axis % (p_G - at.axisPoint);
+    const Vec3 p_G = X_GB * p_B;
+    return carrierVelocity[1] + carrierVelocity[0] % (p_G - carrierOrigin) +
+           rate * axis % (p_G - axisPoint);
 }
 
 void BodyFrame::applyForceToStation(const SimTK::SimbodyMatterSubsystem& matter, const State& state,
@@ -87,24 +87,6 @@ void BodyFrame::applyForceToStation(const SimTK::SimbodyMatterSubsystem& matter,
     const double moment = ~at.axis * ((p_G - at.axisPoint) % f_G);
     matter.getMobilizedBody(m_gear.driver)
         .applyOneMobilityForce(state, m_gear.driverQ, m_gear.ratio * moment, mobilityForces);
-}
-
-Vec3 BodyFrame::calcAngularVelocity(const SimTK::SimbodyMatterSubsystem& matter,
-                                    const State& state) const {
-    return calcAngularVelocity(calcPlacement(matter, state));
-}
-
-Vec3 BodyFrame::calcStationVelocity(const SimTK::SimbodyMatterSubsystem& matter, const State& state,
-                                    const Vec3& p_B) const {
-    return calcStationVelocity(calcPlacement(matter, state), p_B);
-}
-
-void BodyFrame::applyForceToStation(const SimTK::SimbodyMatterSubsystem& matter, const State& state,
-                                    const Vec3& p_B, const Vec3& f_G,
-                                    SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
-                                    SimTK::Vector& mobilityForces) const {
-    applyForceToStation(matter, state, calcPlacement(matter, state), p_B, f_G, bodyForces,
-                        mobilityForces);
 }
 
 double reflectedInertia(const GearFollower& gear) {

@@ -19,6 +19,8 @@ public:
                    SimTK::Vector& mobilityForces) const override;
     /// -sum m g . p_com, J (zero with the centres of mass at ground's origin).
     SimTK::Real calcPotentialEnergy(const SimTK::State& state) const override;
+    /// Weights depend on the pose alone: Simbody keeps them while only velocities change.
+    bool dependsOnlyOnPositions() const override { return true; }
 
 private:
     const SimTK::SimbodyMatterSubsystem& m_matter;

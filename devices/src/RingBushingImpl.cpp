@@ -61,10 +61,10 @@ RingBushingImpl::Kinematics RingBushingImpl::calcKinematics(const State& state) 
     k.X_GF = calcRingFrame(state, X_GR, X_GP);
     const SimTK::Rotation& R_GF = k.X_GF.R();
     k.d = ~R_GF * r_G;
-    const SimTK::Vec3 v_GS = m_finger.calcStationVelocity(k.finger, k.p_PS);
-    const SimTK::Vec3 v_GR = m_ring.calcStationVelocity(k.ring, m_X_RF.p());
-    const SimTK::Vec3 w_GF = m_frameOnFinger ? m_finger.calcAngularVelocity(k.finger)
-                                             : m_ring.calcAngularVelocity(k.ring);
+    const SimTK::Vec3 v_GS = k.finger.stationVelocity(k.p_PS);
+    const SimTK::Vec3 v_GR = k.ring.stationVelocity(m_X_RF.p());
+    const SimTK::Vec3 w_GF =
+        m_frameOnFinger ? k.finger.angularVelocity() : k.ring.angularVelocity();
     // rate seen from the frame: relative velocity less the frame's rotation
     k.dDot = ~R_GF * (v_GS - v_GR - w_GF % r_G);
     // the two application points: on the frame's body, the point coincident with the other one
@@ -89,9 +89,9 @@ void RingBushingImpl::calcForce(const State& state, Vector_<SpatialVec>& bodyFor
 }
 
 Real RingBushingImpl::calcPotentialEnergy(const State& state) const {
-    const Kinematics k = calcKinematics(state);
+    const Evaluated& e = evaluate(state);
     const SimTK::Vec3& K = getDiscrete<SimTK::Vec3>(m_forces, state, m_stiffnessIndex);
-    return 0.5 * ~k.d * K.elementwiseMultiply(k.d);
+    return 0.5 * ~e.k.d * K.elementwiseMultiply(e.k.d);
 }
 
 void RingBushingImpl::realizeAcceleration(const State& state) const {

@@ -56,7 +56,8 @@ TEST(BodyFrame, MobilizedFrameIsTheBodyItself) {
     EXPECT_LT((frame.calcPose(rig.matter, s).toMat44() - body.getBodyTransform(s).toMat44()).norm(),
               1e-15);
     const Vec3 p(0.1, 0.2, 0.3);
-    EXPECT_LT((frame.calcStationVelocity(rig.matter, s, p) - body.findStationVelocityInGround(s, p))
+    EXPECT_LT((frame.calcPlacement(rig.matter, s).stationVelocity(p) -
+               body.findStationVelocityInGround(s, p))
                   .norm(),
               1e-15);
 }
@@ -88,12 +89,12 @@ TEST(BodyFrame, FollowerVelocitiesAreTheTimeDerivativesOfItsPose) {
     const Transform Xm =
         rig.follower->calcPose(rig.matter, rig.state(qc - uc * h, qd - ud * h, 0, 0));
     const Vec3 v = (Xp * p - Xm * p) / (2 * h);
-    EXPECT_LT((rig.follower->calcStationVelocity(rig.matter, s, p) - v).norm(), 1e-8);
+    EXPECT_LT((rig.follower->calcPlacement(rig.matter, s).stationVelocity(p) - v).norm(), 1e-8);
     // w x from dR/dt R^T
     const SimTK::Mat33 dR = (Xp.R().asMat33() - Xm.R().asMat33()) / (2 * h);
     const SimTK::Mat33 W = dR * ~rig.follower->calcPose(rig.matter, s).R().asMat33();
     const Vec3 w(W(2, 1), W(0, 2), W(1, 0));
-    EXPECT_LT((rig.follower->calcAngularVelocity(rig.matter, s) - w).norm(), 1e-8);
+    EXPECT_LT((rig.follower->calcPlacement(rig.matter, s).angularVelocity() - w).norm(), 1e-8);
 }
 
 TEST(BodyFrame, AppliedForceDoesTheWorkOfTheForceAtThePoint) {
@@ -103,14 +104,15 @@ TEST(BodyFrame, AppliedForceDoesTheWorkOfTheForceAtThePoint) {
     SimTK::Vector_<SimTK::SpatialVec> bodyForces(rig.matter.getNumBodies(),
                                                  SimTK::SpatialVec(Vec3(0), Vec3(0)));
     SimTK::Vector mobilityForces(rig.matter.getNumMobilities(), 0.0);
-    rig.follower->applyForceToStation(rig.matter, s, p, f, bodyForces, mobilityForces);
+    rig.follower->applyForceToStation(rig.matter, s, rig.follower->calcPlacement(rig.matter, s), p,
+                                      f, bodyForces, mobilityForces);
     // power of the generalized forces = power of f at the moving point
     double power = ~mobilityForces * s.getU();
     for (SimTK::MobodIndex b(0); b < rig.matter.getNumBodies(); ++b) {
         const SimTK::SpatialVec& V = rig.matter.getMobilizedBody(b).getBodyVelocity(s);
         power += ~bodyForces[b][0] * V[0] + ~bodyForces[b][1] * V[1];
     }
-    const double expected = ~f * rig.follower->calcStationVelocity(rig.matter, s, p);
+    const double expected = ~f * rig.follower->calcPlacement(rig.matter, s).stationVelocity(p);
     EXPECT_NEAR(power, expected, 1e-12 * std::abs(expected));
     EXPECT_NE(mobilityForces[1], 0.0) << "the driver feels the moment about the axis";
 }

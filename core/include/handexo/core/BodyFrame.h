@@ -25,14 +25,19 @@ struct GearFollower {
     SimTK::MassProperties mass{0, SimTK::Vec3(0), SimTK::Inertia(0)};  ///< about Bo, in B
 };
 
-/// Where a body is and how it moves at one state, computed once for several station queries
-/// (state realized to Velocity).
+/// Where a body is and how it moves at one state, computed once (BodyFrame::calcPlacement) for
+/// several station queries. In G; m, m/s, rad/s.
 struct BodyPlacement {
     SimTK::Transform X_GB;         ///< the body's pose
-    SimTK::Vec3 carrierOrigin{0};  ///< the mobilized body's (or carrier's) origin in G
-    SimTK::SpatialVec carrierVelocity{SimTK::Vec3(0), SimTK::Vec3(0)};  ///< its w and v, in G
-    SimTK::Vec3 axisPoint{0}, axis{0};  ///< a follower's axis in G (point, unit direction)
-    double rate = 0;                    ///< a follower's turning rate about it, rad/s
+    SimTK::Vec3 carrierOrigin{0};  ///< the mobilized body's (or carrier's) origin
+    SimTK::SpatialVec carrierVelocity{SimTK::Vec3(0), SimTK::Vec3(0)};  ///< its w and v
+    SimTK::Vec3 axisPoint{0}, axis{0};  ///< a follower's axis (a point, the unit direction)
+    double rate = 0;                    ///< a follower's turning rate about it (0 otherwise)
+
+    /// w_GB.
+    SimTK::Vec3 angularVelocity() const;
+    /// Velocity of the point p_B of B.
+    SimTK::Vec3 stationVelocity(const SimTK::Vec3& p_B) const;
 };
 
 class BodyFrame {
@@ -57,25 +62,12 @@ public:
     /// The axis frame in ground, X_GA (a follower only; Position).
     SimTK::Transform calcAxisFrame(const SimTK::SimbodyMatterSubsystem& matter,
                                    const SimTK::State& state) const;
-    /// w_GB, in G (Velocity).
-    SimTK::Vec3 calcAngularVelocity(const SimTK::SimbodyMatterSubsystem& matter,
-                                    const SimTK::State& state) const;
-    /// Velocity in G of the point p_B of B (Velocity).
-    SimTK::Vec3 calcStationVelocity(const SimTK::SimbodyMatterSubsystem& matter,
-                                    const SimTK::State& state, const SimTK::Vec3& p_B) const;
-    /// Applies force f_G (in G) at the point p_B of B. On a follower it is the force's virtual
-    /// work split exactly: f_G at that point of the carrier, and the moment about the axis times
-    /// `ratio` on the driver's mobility.
-    void applyForceToStation(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& state,
-                             const SimTK::Vec3& p_B, const SimTK::Vec3& f_G,
-                             SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
-                             SimTK::Vector& mobilityForces) const;
-
-    /// The placement at `state` (Velocity), and the same queries from it.
+    /// Where B is and how it moves (state realized to Velocity).
     BodyPlacement calcPlacement(const SimTK::SimbodyMatterSubsystem& matter,
                                 const SimTK::State& state) const;
-    SimTK::Vec3 calcAngularVelocity(const BodyPlacement& at) const;
-    SimTK::Vec3 calcStationVelocity(const BodyPlacement& at, const SimTK::Vec3& p_B) const;
+    /// Applies force f_G (in G, N) at the point p_B of B, placed at `at`. On a follower it is the
+    /// force's virtual work split exactly: f_G at that point of the carrier, and the moment about
+    /// the axis times `ratio` on the driver's mobility.
     void applyForceToStation(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& state,
                              const BodyPlacement& at, const SimTK::Vec3& p_B,
                              const SimTK::Vec3& f_G, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
@@ -83,6 +75,8 @@ public:
 
 private:
     BodyFrame() = default;
+    // X_GB of a follower whose carrier is at X_GC, turned by `angle` about its axis
+    SimTK::Transform followerPose(const SimTK::Transform& X_GC, double angle) const;
     bool m_follower = false;
     SimTK::MobilizedBodyIndex m_carrier;
     GearFollower m_gear;
