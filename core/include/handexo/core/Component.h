@@ -89,6 +89,16 @@ private:
     Spec m_spec;
 };
 
+/// Base of components that only carry settings for a study (no Simbody elements): their kind is
+/// Setting and addToSystem adds nothing.
+template <class Spec>
+class SettingOf : public ComponentOf<Spec> {
+public:
+    using ComponentOf<Spec>::ComponentOf;
+    ComponentKind kind() const override { return ComponentKind::Setting; }
+    void addToSystem(SystemBuilder&) const override {}
+};
+
 /// `spec` as spec type S, for `component`'s applyStateAttributes; std::invalid_argument naming
 /// the component when it is a spec of another type.
 template <class S>

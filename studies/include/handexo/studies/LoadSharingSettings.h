@@ -25,12 +25,10 @@ struct LoadSharingSettingsSpec : SpecOf<LoadSharingSettingsSpec> {
     std::vector<std::string> coordinateList() const;
 };
 
-class LoadSharingSettings : public ComponentOf<LoadSharingSettingsSpec> {
+class LoadSharingSettings : public SettingOf<LoadSharingSettingsSpec> {
 public:
-    using ComponentOf::ComponentOf;
-    ComponentKind kind() const override { return ComponentKind::Setting; }
+    using SettingOf::SettingOf;
     void validate(Diagnostics& diagnostics) const override;
-    void addToSystem(SystemBuilder&) const override {}
     static std::shared_ptr<const AttributeTable> attributes();
 };
 

@@ -22,12 +22,10 @@ struct StudySettingsSpec : SpecOf<StudySettingsSpec> {
     double oscillation_threshold = 0.1;  ///< oscillation_index above which a run is "oscillating"
 };
 
-class StudySettings : public ComponentOf<StudySettingsSpec> {
+class StudySettings : public SettingOf<StudySettingsSpec> {
 public:
-    using ComponentOf::ComponentOf;
-    ComponentKind kind() const override { return ComponentKind::Setting; }
+    using SettingOf::SettingOf;
     void validate(Diagnostics& diagnostics) const override;
-    void addToSystem(SystemBuilder&) const override {}
     static std::shared_ptr<const AttributeTable> attributes();
 };
 

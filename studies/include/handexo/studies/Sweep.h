@@ -64,12 +64,10 @@ struct SweepSpec : SpecOf<SweepSpec> {
 
 /// A sweep as a (never built) component, so a sweep file is read, checked and documented
 /// (`handexo schema Sweep`) like any model file.
-class Sweep : public ComponentOf<SweepSpec> {
+class Sweep : public SettingOf<SweepSpec> {
 public:
-    using ComponentOf::ComponentOf;
-    ComponentKind kind() const override { return ComponentKind::Setting; }
+    using SettingOf::SettingOf;
     void validate(Diagnostics& diagnostics) const override;
-    void addToSystem(SystemBuilder&) const override {}
     static std::shared_ptr<const AttributeTable> attributes();
 };
 
