@@ -22,10 +22,8 @@ void Marker::connect(ConnectContext& context) {
 }
 
 void Marker::addToSystem(SystemBuilder& builder) const {
-    // a marker may sit on a geared follower too: it then has no mobilized body of its own
-    const BodyFrame& frame = builder.frame(spec().body);
-    builder.addStation({name(), frame.isFollower() ? SimTK::MobilizedBodyIndex() : frame.carrier(),
-                        toVec3(spec().location), spec().body});
+    // (a marker may sit on a geared follower too)
+    builder.addStation({name(), spec().body, toVec3(spec().location)});
 }
 
 void Marker::describe(const Model& model, const SimTK::State& state, nlohmann::json& out) const {

@@ -127,7 +127,7 @@ void SystemBuilder::addStation(StationInfo info) {
 SimTK::Vec3 SystemBuilder::calcStationLocation(const SimTK::State& state,
                                                const std::string& name) const {
     const StationInfo& s = station(name);
-    return frame(s.bodyName).calcPose(m_matter, state) * s.location;
+    return frame(s.body).calcPose(m_matter, state) * s.location;
 }
 
 const StationInfo& SystemBuilder::station(const std::string& name) const {

@@ -22,5 +22,5 @@ TEST(Marker, RotatesWithItsBody) {
     EXPECT_NEAR(out["location_in_ground"][0].get<double>(), 0, 1e-15);
     EXPECT_NEAR(out["location_in_ground"][1].get<double>(), 2, 1e-15);
     EXPECT_NEAR(out["location_in_ground"][2].get<double>(), 1, 1e-15);
-    EXPECT_EQ(m.built().station("tip").body, m.built().bodyIndex("arm"));
+    EXPECT_EQ(m.built().station("tip").body, "arm");
 }

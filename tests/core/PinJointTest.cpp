@@ -26,9 +26,7 @@ TEST(PinJoint, TurnsTheChildAboutTheGivenAxisThroughTheJointCentre) {
     const double q = 0.7;
     s.updQ()[0] = q;
     m.system().realize(s, SimTK::Stage::Position);
-    const auto& st = m.built().station("p");
-    const SimTK::Vec3 p =
-        m.matter().getMobilizedBody(st.body).findStationLocationInGround(s, st.location);
+    const SimTK::Vec3 p = m.built().calcStationLocation(s, "p");
     const SimTK::UnitVec3 k(0.99750615, -0.03949601, 0.05849401);
     // the child point relative to the joint centre, turned about k
     const SimTK::Vec3 expected =
@@ -45,9 +43,7 @@ TEST(PinJoint, OrientationInParentTurnsTheJointFrame) {
         "axis=\"0 0 1\" default_value_deg=\"90\"/>\n"
         "<Marker name=\"p\" body=\"b\" location=\"1 0 0\"/>");
     Model m(readModelString(xml, r), r);
-    const auto& st = m.built().station("p");
-    const SimTK::Vec3 p = m.matter().getMobilizedBody(st.body).findStationLocationInGround(
-        m.initialState(), st.location);
+    const SimTK::Vec3 p = m.built().calcStationLocation(m.initialState(), "p");
     // x of the child turned 90 deg about -y lands on +z
     EXPECT_LT((p - SimTK::Vec3(0, 0, 1)).norm(), 1e-14) << p;
 }

@@ -16,9 +16,7 @@ TEST(TwoAxisJoint, ComposesTheTwoRotationsBodyFixed) {
         "first_default_value=\"0.3\" second_default_value=\"-0.2\"/>\n"
         "<Marker name=\"p\" body=\"b\" location=\"0.02 -0.03 0.01\"/>");
     Model m(readModelString(xml, r), r);
-    const auto& st = m.built().station("p");
-    const SimTK::Vec3 p = m.matter().getMobilizedBody(st.body).findStationLocationInGround(
-        m.initialState(), st.location);
+    const SimTK::Vec3 p = m.built().calcStationLocation(m.initialState(), "p");
     // R = R(a1, q1) * R(a2, q2): the second axis turns with the first rotation
     const SimTK::UnitVec3 a1(-0.04239899, -0.66528585, 0.74538383);
     const SimTK::UnitVec3 a2(0.49555701, 0.73173602, 0.46795901);

@@ -16,9 +16,7 @@ TEST(WeldJoint, FixesTheChildWithoutAddingMobilities) {
         "<Marker name=\"p\" body=\"b\" location=\"1 1 0\"/>");
     Model m(readModelString(xml, r), r);
     EXPECT_EQ(m.initialState().getNU(), 0);
-    const auto& st = m.built().station("p");
-    const SimTK::Vec3 p = m.matter().getMobilizedBody(st.body).findStationLocationInGround(
-        m.initialState(), st.location);
+    const SimTK::Vec3 p = m.built().calcStationLocation(m.initialState(), "p");
     // (1,1,0) - (0,1,0) = (1,0,0) in B, turned 90 deg about z = (0,1,0), plus (1,0,0)
     EXPECT_LT((p - SimTK::Vec3(1, 1, 0)).norm(), 1e-15) << p;
 }

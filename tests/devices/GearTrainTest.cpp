@@ -156,7 +156,7 @@ TEST(GearTrain, AMarkerOnAFollowerTurnsWithIt) {
     const SimTK::Vec3 p = m.built().calcStationLocation(s, "tip");
     const SimTK::Vec3 expected = SimTK::Rotation(-0.3, SimTK::YAxis) * SimTK::Vec3(0.03, 0, 0);
     EXPECT_LT((p - expected).norm(), 1e-15);
-    EXPECT_FALSE(m.built().station("tip").body.isValid());
+    EXPECT_EQ(m.built().station("tip").body, "index_part");
 }
 
 TEST(GearTrain, ReducedFormMovesExactlyAsTheConstrainedForm) {

@@ -48,15 +48,13 @@ TEST(MuscleTypes, HandModelBuildsWithItsJointsAndMuscles) {
 TEST(MuscleTypes, HandFlexionMovesTheFingertipPalmar) {
     const Registry r = test::muscleRegistry();
     const auto model = test::loadHand(r);
-    const StationInfo& tip = model->built().station("index_tip");
     for (const char* joint : {"mcp_flexion", "pip_flexion", "dip_flexion"}) {
         SimTK::State s = model->initialState();
         model->system().realize(s, SimTK::Stage::Position);
-        const auto& body = model->matter().getMobilizedBody(tip.body);
-        const double z0 = body.findStationLocationInGround(s, tip.location)[2];
+        const double z0 = model->built().calcStationLocation(s, "index_tip")[2];
         test::setCoordinate(*model, s, joint, test::deg(10));
         model->system().realize(s, SimTK::Stage::Position);
-        EXPECT_LT(body.findStationLocationInGround(s, tip.location)[2], z0 - 1e-3) << joint;
+        EXPECT_LT(model->built().calcStationLocation(s, "index_tip")[2], z0 - 1e-3) << joint;
     }
 }
 
@@ -64,15 +62,13 @@ TEST(MuscleTypes, ThumbFlexionMovesTheThumbTipTowardTheIndex) {
     // positive thumb flexion carries the tip ulnarly (-x), toward the index finger
     const Registry r = test::muscleRegistry();
     const auto model = test::loadHand(r);
-    const StationInfo& tip = model->built().station("thumb_tip");
     for (const char* joint : {"cmc_flexion", "thumb_mcp_flexion", "thumb_ip_flexion"}) {
         SimTK::State s = model->initialState();
         model->system().realize(s, SimTK::Stage::Position);
-        const auto& body = model->matter().getMobilizedBody(tip.body);
-        const double x0 = body.findStationLocationInGround(s, tip.location)[0];
+        const double x0 = model->built().calcStationLocation(s, "thumb_tip")[0];
         test::setCoordinate(*model, s, joint, test::deg(10));
         model->system().realize(s, SimTK::Stage::Position);
-        EXPECT_LT(body.findStationLocationInGround(s, tip.location)[0], x0 - 1e-3) << joint;
+        EXPECT_LT(model->built().calcStationLocation(s, "thumb_tip")[0], x0 - 1e-3) << joint;
     }
 }
 

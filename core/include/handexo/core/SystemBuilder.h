@@ -45,9 +45,8 @@ struct CoordinateInfo {
 /// A named point fixed on a body.
 struct StationInfo {
     std::string name;
-    SimTK::MobilizedBodyIndex body;  ///< its mobilized body (invalid on a geared follower)
-    SimTK::Vec3 location;            ///< p_BS, m, in the body frame
-    std::string bodyName;            ///< the body it is on (a mobilized body or a follower)
+    std::string body;      ///< the body it is on (a mobilized body or a geared follower)
+    SimTK::Vec3 location;  ///< p_BS, m, in the body frame
 };
 
 class SystemBuilder {
