@@ -14,6 +14,10 @@
 using namespace handexo;
 
 namespace {
+// a PD loop sampled at the hardware's 155 Hz, on the rig's motor
+const char* kSampledPD =
+    "<PDController name=\"pd\" ring_gear=\"motor_angle\" gear_ratio=\"1\" kp=\"0.04\" "
+    "target_angle=\"0.5\" sample_rate=\"155\"/>";
 
 Registry registry() {
     Registry r;
@@ -123,12 +127,7 @@ TEST(AdmittanceController, AHugeMassHoldsTheStartingAngle) {
 
 TEST(PDController, SampledLoopHoldsTheTorqueBetweenSamples) {
     const auto r = registry();
-    Model model(readModelString(rig(kNoRing,
-                                    "<PDController name=\"pd\" ring_gear=\"motor_angle\" "
-                                    "gear_ratio=\"1\" kp=\"0.04\" target_angle=\"0.5\" "
-                                    "sample_rate=\"155\"/>"),
-                                r),
-                r);
+    Model model(readModelString(rig(kNoRing, kSampledPD), r), r);
     const auto motor = model.findComponentAs<Motor>("motor")->bind(model);
     SimTK::RungeKuttaMersonIntegrator integrator(model.system());
     integrator.setAccuracy(1e-9);
@@ -187,12 +186,7 @@ TEST(Controller, SamplesFallOnTheNearestDoubleOfKOverRate) {
     // k / rate exactly, so a sample due at a frame time (1.4 s = 217 / 155 s = 1400 / 1000 s) is
     // that frame's double, not one ulp beside it as 217 * (1 / 155) or 1400 * 0.001 can be
     const auto r = registry();
-    Model model(readModelString(rig(kNoRing,
-                                    "<PDController name=\"pd\" ring_gear=\"motor_angle\" "
-                                    "gear_ratio=\"1\" kp=\"0.04\" target_angle=\"0.5\" "
-                                    "sample_rate=\"155\"/>"),
-                                r),
-                r);
+    Model model(readModelString(rig(kNoRing, kSampledPD), r), r);
     const auto& impl = dynamic_cast<const ControllerImpl&>(*model.built().customForce("pd"));
     const ControllerSampler sampler(impl, 155);
     SimTK::State s = model.initialState();
