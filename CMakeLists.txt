@@ -31,8 +31,9 @@ if(HANDEXO_USE_PCH)
 endif()
 
 # libraries, each depending only on the ones above it
+add_subdirectory(base)
 add_subdirectory(core)
-foreach(library signal muscles devices controllers studies)
+foreach(library signal muscles devices controllers studies paper)
     if(EXISTS ${PROJECT_SOURCE_DIR}/${library}/CMakeLists.txt)
         add_subdirectory(${library})
     endif()

@@ -8,8 +8,8 @@
 // and the integrator's steps and realizations per run.
 #include <benchmark/benchmark.h>
 
+#include "handexo/base/XmlModel.h"
 #include "handexo/core/Model.h"
-#include "handexo/core/XmlModel.h"
 #include "handexo/studies/HybridStudy.h"
 #include "handexo/studies/StudyTypes.h"
 

@@ -5,9 +5,9 @@
 
 #include <iostream>
 
+#include "handexo/base/XmlModel.h"
 #include "handexo/core/Model.h"
 #include "handexo/core/SystemBuilder.h"
-#include "handexo/core/XmlModel.h"
 #include "handexo/studies/StudyTypes.h"
 
 int main(int argc, char** argv) {

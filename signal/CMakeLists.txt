@@ -20,5 +20,5 @@ handexo_add_library(NAME signal
         src/SessionSettings.cpp
         src/SessionSynthesis.cpp
         src/ZeroPhaseFilter.cpp
-    PUBLIC_DEPS handexo::core Eigen3::Eigen
+    PUBLIC_DEPS handexo::base Eigen3::Eigen
     PRIVATE_DEPS PkgConfig::MATIO)

@@ -7,11 +7,9 @@ handexo_add_library(NAME studies SIMBODY_PCH
         src/LoadSharingResult.cpp
         src/LoadSharingSettings.cpp
         src/LoadSharingSolverFactory.cpp
-        src/PaperReport.cpp
         src/ParametricStudy.cpp
         src/PrescribedCoordinate.cpp
         src/RunFiles.cpp
-        src/StabilityMap.cpp
         src/StudyIntegrator.cpp
         src/StudySettings.cpp
         src/StudySummary.cpp

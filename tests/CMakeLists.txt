@@ -1,14 +1,17 @@
 # One GoogleTest executable per library: tests/<library>/*Test.cpp, mirroring <library>/src.
 include(GoogleTest)
 
+# handexo_add_test_suite(<library> [SIMBODY] <libraries to link>...): SIMBODY for suites that
+# include Simbody (they share its precompiled header).
 function(handexo_add_test_suite library)
+    cmake_parse_arguments(ARG "SIMBODY" "" "" ${ARGN})
     file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${library}/*.cpp)
     if(NOT sources)
         return()
     endif()
     set(target handexo_${library}_tests)
     add_executable(${target} ${sources})
-    target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+    target_link_libraries(${target} PRIVATE ${ARG_UNPARSED_ARGUMENTS} GTest::gtest GTest::gtest_main)
     # tests may reach a library's private headers (src/) to test its internal functions
     target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
         ${PROJECT_SOURCE_DIR}/${library}/src)
@@ -17,7 +20,7 @@ function(handexo_add_test_suite library)
         HANDEXO_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
         HANDEXO_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
         HANDEXO_EXE="$<TARGET_FILE:handexo>")
-    if(HANDEXO_USE_PCH AND TARGET handexo_pch_simbody)
+    if(ARG_SIMBODY AND HANDEXO_USE_PCH AND TARGET handexo_pch_simbody)
         # the shared PCH is built -fPIC; compile the tests the same way so gcc accepts it
         set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE OFF)
         target_compile_options(${target} PRIVATE -fPIC)
@@ -26,14 +29,17 @@ function(handexo_add_test_suite library)
     gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
-handexo_add_test_suite(core handexo::core)
-foreach(library signal muscles devices controllers studies)
+# base's tests read and build small models of core's types
+handexo_add_test_suite(base SIMBODY handexo::core)
+handexo_add_test_suite(core SIMBODY handexo::core)
+handexo_add_test_suite(signal handexo::signal)
+foreach(library muscles devices controllers studies paper)
     if(TARGET handexo_${library})
-        handexo_add_test_suite(${library} handexo::${library})
+        handexo_add_test_suite(${library} SIMBODY handexo::${library})
     endif()
 endforeach()
 # the command line, run as a user runs it
-handexo_add_test_suite(apps handexo::core)
+handexo_add_test_suite(apps SIMBODY handexo::core)
 if(TARGET handexo_apps_tests)
     add_dependencies(handexo_apps_tests handexo)
 endif()

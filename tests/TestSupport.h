@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "handexo/core/Diagnostics.h"
+#include "handexo/base/Diagnostics.h"
 
 namespace handexo::test {
 

@@ -5,7 +5,7 @@
 #include <iostream>
 
 #include "Commands.h"
-#include "handexo/core/AtomicFile.h"
+#include "handexo/base/AtomicFile.h"
 #include "handexo/signal/SessionComparison.h"
 
 namespace handexo::cli {

@@ -7,14 +7,14 @@
 #include <iostream>
 
 #include "Commands.h"
-#include "PaperFigures.h"
 #include "Progress.h"
 #include "SessionPaths.h"
-#include "handexo/core/AtomicFile.h"
-#include "handexo/core/Diagnostics.h"
-#include "handexo/studies/PaperReport.h"
+#include "handexo/base/AtomicFile.h"
+#include "handexo/base/Diagnostics.h"
+#include "handexo/paper/PaperFigures.h"
+#include "handexo/paper/PaperReport.h"
+#include "handexo/paper/StabilityMap.h"
 #include "handexo/studies/ParametricStudy.h"
-#include "handexo/studies/StabilityMap.h"
 
 namespace handexo::cli {
 

@@ -7,7 +7,7 @@
 
 #include "Commands.h"
 #include "SessionPaths.h"
-#include "handexo/core/Registry.h"
+#include "handexo/base/Registry.h"
 #include "handexo/signal/SessionOutput.h"
 
 namespace handexo::cli {

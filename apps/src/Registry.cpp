@@ -1,4 +1,4 @@
-#include "handexo/core/Registry.h"
+#include "handexo/base/Registry.h"
 
 #include "Commands.h"
 #include "handexo/studies/StudyTypes.h"

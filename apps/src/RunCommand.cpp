@@ -5,8 +5,8 @@
 
 #include "Commands.h"
 #include "Progress.h"
+#include "handexo/base/XmlModel.h"
 #include "handexo/core/Model.h"
-#include "handexo/core/XmlModel.h"
 #include "handexo/studies/HybridStudy.h"
 #include "handexo/studies/RunFiles.h"
 #include "handexo/studies/SweepPlan.h"

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "Commands.h"
-#include "handexo/core/Registry.h"
+#include "handexo/base/Registry.h"
 #include "handexo/signal/SessionSettings.h"
 
 namespace handexo::cli {

@@ -10,8 +10,8 @@
 
 #include "Commands.h"
 #include "Progress.h"
-#include "handexo/core/AtomicFile.h"
-#include "handexo/core/Diagnostics.h"
+#include "handexo/base/AtomicFile.h"
+#include "handexo/base/Diagnostics.h"
 #include "handexo/studies/ParametricStudy.h"
 #include "handexo/studies/SweepSummary.h"
 

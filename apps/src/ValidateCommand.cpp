@@ -4,9 +4,9 @@
 #include <nlohmann/json.hpp>
 
 #include "Commands.h"
+#include "handexo/base/XmlModel.h"
 #include "handexo/core/Model.h"
 #include "handexo/core/ModelSummary.h"
-#include "handexo/core/XmlModel.h"
 
 namespace handexo::cli {
 

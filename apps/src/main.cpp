@@ -4,7 +4,7 @@
 #include <iostream>
 
 #include "Commands.h"
-#include "handexo/core/Diagnostics.h"
+#include "handexo/base/Diagnostics.h"
 
 int main(int argc, char** argv) {
     CLI::App app{"handexo: a human hand wearing a 1-DOF rehabilitation exoskeleton, on Simbody"};

@@ -1,6 +1,6 @@
 #include "handexo/controllers/Controllers.h"
 
-#include "handexo/core/Registry.h"
+#include "handexo/base/Registry.h"
 
 namespace handexo {
 

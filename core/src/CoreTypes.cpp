@@ -1,9 +1,11 @@
+#include "handexo/core/CoreTypes.h"
+
+#include "handexo/base/Registry.h"
 #include "handexo/core/Body.h"
 #include "handexo/core/CoordinateSpringDamper.h"
 #include "handexo/core/Gravity.h"
 #include "handexo/core/Marker.h"
 #include "handexo/core/PinJoint.h"
-#include "handexo/core/Registry.h"
 #include "handexo/core/TwoAxisJoint.h"
 #include "handexo/core/WeldJoint.h"
 

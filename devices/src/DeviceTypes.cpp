@@ -1,6 +1,6 @@
 #include "handexo/devices/DeviceTypes.h"
 
-#include "handexo/core/Registry.h"
+#include "handexo/base/Registry.h"
 #include "handexo/devices/GearTrain.h"
 #include "handexo/devices/LoadCell.h"
 #include "handexo/devices/Motor.h"

@@ -1,6 +1,6 @@
 #include "handexo/muscles/MuscleTypes.h"
 
-#include "handexo/core/Registry.h"
+#include "handexo/base/Registry.h"
 #include "handexo/muscles/HillMuscle.h"
 
 namespace handexo {

@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "handexo/core/AtomicFile.h"
+#include "handexo/base/AtomicFile.h"
 
 namespace handexo::signal {
 

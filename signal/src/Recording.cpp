@@ -7,7 +7,7 @@
 #include <memory>
 #include <sstream>
 
-#include "handexo/core/AtomicFile.h"
+#include "handexo/base/AtomicFile.h"
 
 namespace handexo::signal {
 

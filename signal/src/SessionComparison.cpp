@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "handexo/core/Diagnostics.h"
+#include "handexo/base/Diagnostics.h"
 #include "handexo/signal/Cycles.h"
 #include "handexo/signal/Peaks.h"
 

@@ -2,7 +2,7 @@
 
 #include <filesystem>
 
-#include "handexo/core/AtomicFile.h"
+#include "handexo/base/AtomicFile.h"
 
 namespace handexo::signal {
 

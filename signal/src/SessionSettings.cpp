@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "Format.h"
-#include "handexo/core/XmlModel.h"
+#include "handexo/base/XmlModel.h"
 
 namespace handexo::signal {
 

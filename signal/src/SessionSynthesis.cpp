@@ -4,7 +4,7 @@
 #include <random>
 #include <sstream>
 
-#include "handexo/core/Diagnostics.h"
+#include "handexo/base/Diagnostics.h"
 #include "handexo/signal/Butterworth.h"
 #include "handexo/signal/Interpolation.h"
 #include "handexo/signal/LinearFilter.h"

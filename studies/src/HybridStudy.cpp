@@ -7,9 +7,9 @@
 
 #include "StudyIntegrator.h"
 #include "StudySummary.h"
+#include "handexo/base/ModelSpec.h"
 #include "handexo/controllers/Controller.h"
 #include "handexo/core/Model.h"
-#include "handexo/core/ModelSpec.h"
 #include "handexo/core/SystemBuilder.h"
 #include "handexo/devices/LoadCell.h"
 #include "handexo/devices/Motor.h"

@@ -8,10 +8,10 @@
 #include <set>
 #include <thread>
 
-#include "handexo/core/AtomicFile.h"
+#include "handexo/base/AtomicFile.h"
+#include "handexo/base/Registry.h"
+#include "handexo/base/XmlModel.h"
 #include "handexo/core/Model.h"
-#include "handexo/core/Registry.h"
-#include "handexo/core/XmlModel.h"
 #include "handexo/studies/HybridStudy.h"
 #include "handexo/studies/RunFiles.h"
 #include "handexo/studies/SweepSummary.h"

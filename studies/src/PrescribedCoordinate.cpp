@@ -3,10 +3,10 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "handexo/base/Table.h"
 #include "handexo/core/Model.h"
 #include "handexo/core/PinJoint.h"
 #include "handexo/core/SystemBuilder.h"
-#include "handexo/core/Table.h"
 #include "handexo/core/TwoAxisJoint.h"
 
 namespace handexo {

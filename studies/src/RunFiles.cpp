@@ -3,8 +3,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "handexo/core/AtomicFile.h"
-#include "handexo/core/Diagnostics.h"
+#include "handexo/base/AtomicFile.h"
+#include "handexo/base/Diagnostics.h"
 
 namespace handexo {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "handexo/core/Table.h"
+#include "handexo/base/Table.h"
 
 namespace handexo {
 

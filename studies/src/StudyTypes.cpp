@@ -1,7 +1,8 @@
 #include "handexo/studies/StudyTypes.h"
 
+#include "handexo/base/Registry.h"
 #include "handexo/controllers/Controllers.h"
-#include "handexo/core/Registry.h"
+#include "handexo/core/CoreTypes.h"
 #include "handexo/devices/DeviceTypes.h"
 #include "handexo/muscles/MuscleTypes.h"
 #include "handexo/studies/LoadSharingSettings.h"

@@ -9,8 +9,8 @@
 #include <set>
 #include <sstream>
 
-#include "handexo/core/Diagnostics.h"
-#include "handexo/core/XmlModel.h"
+#include "handexo/base/Diagnostics.h"
+#include "handexo/base/XmlModel.h"
 #include "handexo/studies/Sweep.h"
 
 namespace handexo {

@@ -7,8 +7,8 @@
 #include <set>
 #include <sstream>
 
-#include "handexo/core/AtomicFile.h"
-#include "handexo/core/Diagnostics.h"
+#include "handexo/base/AtomicFile.h"
+#include "handexo/base/Diagnostics.h"
 
 namespace handexo {
 

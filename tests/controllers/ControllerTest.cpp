@@ -3,11 +3,12 @@
 #include <gtest/gtest.h>
 
 #include "ControllerImpl.h"
+#include "handexo/base/XmlModel.h"
 #include "handexo/controllers/Controller.h"
 #include "handexo/controllers/Controllers.h"
+#include "handexo/core/CoreTypes.h"
 #include "handexo/core/Model.h"
 #include "handexo/core/SystemBuilder.h"
-#include "handexo/core/XmlModel.h"
 #include "handexo/devices/DeviceTypes.h"
 #include "handexo/devices/Motor.h"
 

@@ -4,9 +4,10 @@
 #include <string>
 
 #include "TestSupport.h"
+#include "handexo/base/Registry.h"
+#include "handexo/base/XmlModel.h"
+#include "handexo/core/CoreTypes.h"
 #include "handexo/core/Model.h"
-#include "handexo/core/Registry.h"
-#include "handexo/core/XmlModel.h"
 #include "handexo/devices/DeviceTypes.h"
 
 namespace handexo::test {

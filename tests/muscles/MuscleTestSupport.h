@@ -4,10 +4,11 @@
 #include <memory>
 #include <string>
 
+#include "handexo/base/Registry.h"
+#include "handexo/base/XmlModel.h"
+#include "handexo/core/CoreTypes.h"
 #include "handexo/core/Model.h"
-#include "handexo/core/Registry.h"
 #include "handexo/core/SystemBuilder.h"
-#include "handexo/core/XmlModel.h"
 #include "handexo/muscles/MuscleTypes.h"
 
 namespace handexo::test {

@@ -16,8 +16,8 @@
 #include <memory>
 #include <stdexcept>
 
+#include "handexo/base/Component.h"
 #include "handexo/controllers/ControlLaw.h"
-#include "handexo/core/Component.h"
 
 namespace SimTK {
 class State;

@@ -5,7 +5,7 @@
 ///
 /// Frames: B, the body frame. The centre of mass and the inertia are given in B.
 
-#include "handexo/core/Component.h"
+#include "handexo/base/Component.h"
 
 namespace SimTK {
 template <class P>
@@ -26,7 +26,7 @@ struct BodySpec : SpecOf<BodySpec> {
 class Body : public ComponentOf<BodySpec> {
 public:
     /// The name that always refers to Simbody's ground body.
-    static constexpr const char* kGround = "ground";
+    static constexpr const char* kGround = kGroundName;
 
     using ComponentOf::ComponentOf;
     ComponentKind kind() const override { return ComponentKind::Body; }

@@ -4,7 +4,7 @@
 /// angle). For the passive joints of the thumb, which the paper moves only through its ring and
 /// the FDI ulnar head: without it a free thumb chain swings undamped.
 
-#include "handexo/core/Component.h"
+#include "handexo/base/Component.h"
 
 namespace handexo {
 

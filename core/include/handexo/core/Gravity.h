@@ -2,7 +2,7 @@
 /// \file
 /// Uniform gravity on every body. Give at most one per model; without one there is no gravity.
 
-#include "handexo/core/Component.h"
+#include "handexo/base/Component.h"
 
 namespace handexo {
 

@@ -7,8 +7,8 @@
 /// zero the child frame B coincides in orientation with F, and the point `location_in_child` of B
 /// lies on F's origin. Axes are given in F.
 
+#include "handexo/base/Component.h"
 #include "handexo/core/Body.h"
-#include "handexo/core/Component.h"
 
 namespace handexo {
 

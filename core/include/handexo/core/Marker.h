@@ -2,7 +2,7 @@
 /// \file
 /// A named point (station) fixed on a body, e.g. a ring attachment or a landmark.
 
-#include "handexo/core/Component.h"
+#include "handexo/base/Component.h"
 
 namespace handexo {
 

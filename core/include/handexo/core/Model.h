@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "handexo/core/Component.h"
-#include "handexo/core/ModelSpec.h"
-#include "handexo/core/Registry.h"
+#include "handexo/base/Component.h"
+#include "handexo/base/ModelSpec.h"
+#include "handexo/base/Registry.h"
 
 namespace SimTK {
 class MultibodySystem;

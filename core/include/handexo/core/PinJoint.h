@@ -20,6 +20,7 @@ public:
     void validate(Diagnostics& diagnostics) const override;
     void addToSystem(SystemBuilder& builder) const override;
     std::string coordinateName() const;
+    std::vector<std::string> providedCoordinates() const override { return {coordinateName()}; }
     /// Builds the child as a geared follower (BodyFrame.h) instead of a mobilized body: it turns
     /// about this joint's axis by `ratio` times coordinate `driver`, which must already be built.
     /// Called by a reduced GearTrain, which declared the coordinate in prepare(); addToSystem()

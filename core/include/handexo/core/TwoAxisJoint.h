@@ -27,6 +27,9 @@ public:
     void addToSystem(SystemBuilder& builder) const override;
     std::string firstCoordinateName() const;
     std::string secondCoordinateName() const;
+    std::vector<std::string> providedCoordinates() const override {
+        return {firstCoordinateName(), secondCoordinateName()};
+    }
     static std::shared_ptr<const AttributeTable> attributes();
 };
 

@@ -20,7 +20,7 @@
 #include <map>
 #include <optional>
 
-#include "handexo/core/Component.h"
+#include "handexo/base/Component.h"
 
 namespace handexo {
 

@@ -10,7 +10,7 @@
 /// flexion. A reading is f_C = R_FC^T f_F + bias + noise; the noise of sample k is a
 /// deterministic function of (seed, k), so a run is repeatable and needs no generator state.
 
-#include "handexo/core/Component.h"
+#include "handexo/base/Component.h"
 #include "handexo/devices/RingBushing.h"
 
 namespace handexo {

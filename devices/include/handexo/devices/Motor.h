@@ -9,7 +9,7 @@
 /// (N*m) with transition speed w_c (rad/s). Damping and friction are what the passive
 /// (unpowered-torque) mode feels; both are Instance-stage values a sweep may change.
 
-#include "handexo/core/Component.h"
+#include "handexo/base/Component.h"
 
 namespace SimTK {
 class State;

@@ -25,7 +25,7 @@
 
 #include <array>
 
-#include "handexo/core/Component.h"
+#include "handexo/base/Component.h"
 
 namespace SimTK {
 class State;

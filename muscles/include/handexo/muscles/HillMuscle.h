@@ -20,7 +20,7 @@
 /// All functions of the path length L_MT (m) and lengthening speed v_MT (m/s); see MuscleFiber.h
 /// for the equations. Valid for any L_MT; a path shorter than l_ts is reported slack.
 
-#include "handexo/core/Component.h"
+#include "handexo/base/Component.h"
 #include "handexo/muscles/AppliedTension.h"
 #include "handexo/muscles/HillMuscleSpec.h"
 #include "handexo/muscles/MuscleFiber.h"

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "handexo/core/ComponentSpec.h"
+#include "handexo/base/ComponentSpec.h"
 #include "handexo/muscles/ThelenCurves.h"
 
 namespace handexo {

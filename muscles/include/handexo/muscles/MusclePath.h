@@ -27,7 +27,7 @@
 #include <string>
 #include <vector>
 
-#include "handexo/core/Attribute.h"
+#include "handexo/base/Attribute.h"
 #include "handexo/muscles/HillMuscleSpec.h"
 
 namespace SimTK {

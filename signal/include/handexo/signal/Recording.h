@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "handexo/core/Diagnostics.h"
-#include "handexo/core/Table.h"
+#include "handexo/base/Diagnostics.h"
+#include "handexo/base/Table.h"
 
 namespace handexo::signal {
 

@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "handexo/core/Table.h"
+#include "handexo/base/Table.h"
 #include "handexo/signal/Figures.h"
 
 namespace handexo::signal {

@@ -28,7 +28,7 @@
 #include <string>
 #include <vector>
 
-#include "handexo/core/Table.h"
+#include "handexo/base/Table.h"
 #include "handexo/signal/Cycles.h"
 #include "handexo/signal/SessionData.h"
 #include "handexo/signal/SessionSettings.h"

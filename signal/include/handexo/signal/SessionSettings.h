@@ -15,9 +15,9 @@
 
 #include <string>
 
-#include "handexo/core/ComponentSpec.h"
-#include "handexo/core/ModelSpec.h"
-#include "handexo/core/Registry.h"
+#include "handexo/base/ComponentSpec.h"
+#include "handexo/base/ModelSpec.h"
+#include "handexo/base/Registry.h"
 
 namespace handexo::signal {
 

@@ -16,7 +16,7 @@
 #include <utility>
 #include <vector>
 
-#include "handexo/core/Table.h"
+#include "handexo/base/Table.h"
 
 namespace handexo::signal {
 

@@ -23,7 +23,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "handexo/core/Table.h"
+#include "handexo/base/Table.h"
 
 namespace SimTK {
 class State;

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "handexo/core/Component.h"
+#include "handexo/base/Component.h"
 
 namespace handexo {
 

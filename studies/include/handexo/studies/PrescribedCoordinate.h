@@ -13,7 +13,7 @@
 
 #include <memory>
 
-#include "handexo/core/Component.h"
+#include "handexo/base/Component.h"
 #include "handexo/studies/Trajectory.h"
 
 namespace handexo {

@@ -4,7 +4,7 @@
 /// integrator to use. A study file is a model file (it includes the model) with a Study, the
 /// PrescribedCoordinates, one controller and a LoadSharing element.
 
-#include "handexo/core/Component.h"
+#include "handexo/base/Component.h"
 
 namespace handexo {
 

@@ -1,0 +1,346 @@
+#pragma once
+/// \file
+/// Attribute tables: the one place where a component type's parameters are declared. Each entry
+/// carries name, type, unit, default, bounds, whether it is required and a one-line doc, and is
+/// bound to a member of the type's plain spec struct. The same table drives XML reading, bounds
+/// checks, XML writing, generic `--set name=value` edits and `handexo schema`.
+
+#include <array>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "handexo/base/Diagnostics.h"
+
+namespace handexo {
+
+/// A point or direction, SI units (m), in the frame its attribute names.
+using Vec3 = std::array<double, 3>;
+/// A symmetric inertia tensor about the centre of mass: (Ixx, Iyy, Izz, Ixy, Ixz, Iyz), kg*m^2.
+using Inertia6 = std::array<double, 6>;
+
+enum class ValueType {
+    Real,       ///< one number
+    Angle,      ///< one angle in rad; the XML may give `NAME_deg` in degrees instead
+    Integer,    ///< a whole number
+    Boolean,    ///< true/false (also 1/0)
+    Text,       ///< free text (e.g. a file name, a choice)
+    Reference,  ///< the name of another component
+    Vector3,    ///< three numbers "x y z"
+    Angles3,    ///< three angles in rad (body-fixed x-y-z); the XML may give `NAME_deg`
+    Direction,  ///< three numbers, not all zero
+    Inertia,    ///< six numbers "Ixx Iyy Izz Ixy Ixz Iyz"
+};
+
+std::string toString(ValueType t);
+
+/// Closed, open or half-open interval on a real value.
+struct Bounds {
+    double min = -std::numeric_limits<double>::infinity();
+    double max = std::numeric_limits<double>::infinity();
+    bool minInclusive = true;
+    bool maxInclusive = true;
+
+    static Bounds any() { return {}; }
+    static Bounds positive() { return {0.0, std::numeric_limits<double>::infinity(), false, true}; }
+    static Bounds nonNegative() {
+        return {0.0, std::numeric_limits<double>::infinity(), true, true};
+    }
+    static Bounds closed(double lo, double hi) { return {lo, hi, true, true}; }
+
+    bool contains(double x) const;
+    bool unbounded() const;
+    /// e.g. "> 0 kg", "in [0, 1]".
+    std::string describe(const std::string& unit) const;
+};
+
+/// Base of every record an attribute table fills: a component's spec or one of its child elements.
+struct Record {
+    SourceLocation where;  ///< element the record was read from (empty when built in code)
+    virtual ~Record() = default;
+};
+
+class AttributeTable;
+
+/// One attribute, bound to a member of a record type. Built through AttributeTable's typed adders.
+class Attribute {
+public:
+    Attribute& unit(std::string u) {
+        m_unit = std::move(u);
+        return *this;
+    }
+    Attribute& bounds(Bounds b) {
+        m_bounds = b;
+        return *this;
+    }
+    Attribute& required() {
+        m_required = true;
+        return *this;
+    }
+    Attribute& doc(std::string d) {
+        m_doc = std::move(d);
+        return *this;
+    }
+    /// For references: the kind of component named (shown in the schema).
+    Attribute& refersTo(std::string kind) {
+        m_refersTo = std::move(kind);
+        return *this;
+    }
+    /// For text: the accepted values (empty = any).
+    Attribute& choices(std::vector<std::string> c) {
+        m_choices = std::move(c);
+        return *this;
+    }
+
+    const std::string& name() const { return m_name; }
+    ValueType type() const { return m_type; }
+    /// Angles may be given in degrees as `NAME_deg`.
+    bool acceptsDegrees() const {
+        return m_type == ValueType::Angle || m_type == ValueType::Angles3;
+    }
+    const std::string& unitName() const { return m_unit; }
+    const Bounds& valueBounds() const { return m_bounds; }
+    bool isRequired() const { return m_required; }
+    const std::string& docText() const { return m_doc; }
+    const std::string& referenceKind() const { return m_refersTo; }
+    const std::vector<std::string>& choiceList() const { return m_choices; }
+
+    /// Parses `text` (in the attribute's own unit; degrees when `inDegrees`) into the record.
+    /// Returns false and says why (what was expected) when the text is not a valid value.
+    bool parse(Record& record, const std::string& text, bool inDegrees, std::string& why) const;
+    /// The value as text, exact enough to read back bit-for-bit (angles in rad).
+    std::string format(const Record& record) const;
+    /// The numbers of a numeric value (1, 3 or 6 of them); empty for text values.
+    std::vector<double> numbers(const Record& record) const;
+
+private:
+    friend class AttributeTable;
+    using Reader =
+        std::function<bool(Record&, const std::vector<double>&, const std::string&, std::string&)>;
+    using Writer = std::function<std::string(const Record&)>;
+    using Numbers = std::function<std::vector<double>(const Record&)>;
+
+    std::string m_name;
+    ValueType m_type = ValueType::Real;
+    std::string m_unit;
+    Bounds m_bounds;
+    bool m_required = false;
+    std::string m_doc;
+    std::string m_refersTo;
+    std::vector<std::string> m_choices;
+    Reader m_read;
+    Writer m_write;
+    Numbers m_numbers;
+};
+
+/// A repeated child element of a record (e.g. the path points of a muscle).
+struct ChildList {
+    std::string tag;
+    std::string doc;
+    std::shared_ptr<const AttributeTable> table;
+    std::function<Record&(Record&)> append;
+    std::function<std::size_t(const Record&)> size;
+    std::function<const Record&(const Record&, std::size_t)> at;
+};
+
+/// The attributes (and repeated child elements) of one record type R, which must derive from
+/// Record and be default-constructible: its default-constructed value supplies the defaults.
+class AttributeTable {
+public:
+    template <class R>
+    static std::shared_ptr<AttributeTable> forRecord() {
+        auto table = std::make_shared<AttributeTable>();
+        table->m_prototype = std::make_shared<R>();
+        return table;
+    }
+
+    template <class R>
+    Attribute& real(std::string name, double R::*member) {
+        return addNumeric<R, double, 1>(std::move(name), ValueType::Real, member);
+    }
+    template <class R>
+    Attribute& angle(std::string name, double R::*member) {
+        return addNumeric<R, double, 1>(std::move(name), ValueType::Angle, member).unit("rad");
+    }
+    template <class R>
+    Attribute& integer(std::string name, int R::*member);
+    template <class R>
+    Attribute& boolean(std::string name, bool R::*member);
+    template <class R>
+    Attribute& text(std::string name, std::string R::*member) {
+        return addText<R>(std::move(name), ValueType::Text, member);
+    }
+    template <class R>
+    Attribute& reference(std::string name, std::string R::*member) {
+        return addText<R>(std::move(name), ValueType::Reference, member);
+    }
+    template <class R>
+    Attribute& vec3(std::string name, Vec3 R::*member) {
+        return addNumeric<R, Vec3, 3>(std::move(name), ValueType::Vector3, member);
+    }
+    template <class R>
+    Attribute& angles3(std::string name, Vec3 R::*member) {
+        return addNumeric<R, Vec3, 3>(std::move(name), ValueType::Angles3, member).unit("rad");
+    }
+    template <class R>
+    Attribute& direction(std::string name, Vec3 R::*member) {
+        return addNumeric<R, Vec3, 3>(std::move(name), ValueType::Direction, member);
+    }
+    template <class R>
+    Attribute& inertia(std::string name, Inertia6 R::*member) {
+        return addNumeric<R, Inertia6, 6>(std::move(name), ValueType::Inertia, member)
+            .unit("kg*m^2");
+    }
+    /// A repeated child element `<tag .../>` read into `std::vector<C> R::*member`.
+    template <class R, class C>
+    void children(std::string tag, std::vector<C> R::*member,
+                  std::shared_ptr<const AttributeTable> childTable, std::string doc);
+
+    const std::vector<Attribute>& attributes() const { return m_attributes; }
+    const std::vector<ChildList>& childLists() const { return m_children; }
+    const Attribute* find(const std::string& name) const;
+    /// Default value of an attribute as text ("" for required attributes).
+    std::string defaultText(const Attribute& a) const;
+    std::vector<std::string> names() const;
+
+private:
+    template <class R, class T, int N>
+    Attribute& addNumeric(std::string name, ValueType type, T R::*member);
+    template <class R>
+    Attribute& addText(std::string name, ValueType type, std::string R::*member);
+
+    std::shared_ptr<const Record> m_prototype;
+    std::vector<Attribute> m_attributes;
+    std::vector<ChildList> m_children;
+};
+
+// ---- template definitions ------------------------------------------------------------------
+
+namespace detail {
+template <class T>
+double& element(T& v, int i) {
+    if constexpr (std::is_same_v<T, double>) {
+        (void)i;
+        return v;
+    } else {
+        return v[i];
+    }
+}
+std::string formatNumbers(const double* x, int n);
+}  // namespace detail
+
+template <class R, class T, int N>
+Attribute& AttributeTable::addNumeric(std::string name, ValueType type, T R::*member) {
+    Attribute a;
+    a.m_name = std::move(name);
+    a.m_type = type;
+    a.m_read = [member](Record& r, const std::vector<double>& x, const std::string&,
+                        std::string& why) {
+        if (static_cast<int>(x.size()) != N) {
+            why = "expected " + std::to_string(N) + (N == 1 ? " number" : " numbers");
+            return false;
+        }
+        T& v = static_cast<R&>(r).*member;
+        for (int i = 0; i < N; ++i) detail::element(v, i) = x[i];
+        return true;
+    };
+    a.m_numbers = [member](const Record& r) {
+        T v = static_cast<const R&>(r).*member;
+        std::vector<double> x(N);
+        for (int i = 0; i < N; ++i) x[i] = detail::element(v, i);
+        return x;
+    };
+    a.m_write = [numbers = a.m_numbers](const Record& r) {
+        const auto x = numbers(r);
+        return detail::formatNumbers(x.data(), N);
+    };
+    m_attributes.push_back(std::move(a));
+    return m_attributes.back();
+}
+
+template <class R>
+Attribute& AttributeTable::addText(std::string name, ValueType type, std::string R::*member) {
+    Attribute a;
+    a.m_name = std::move(name);
+    a.m_type = type;
+    a.m_read = [member](Record& r, const std::vector<double>&, const std::string& text,
+                        std::string&) {
+        static_cast<R&>(r).*member = text;
+        return true;
+    };
+    a.m_write = [member](const Record& r) { return static_cast<const R&>(r).*member; };
+    m_attributes.push_back(std::move(a));
+    return m_attributes.back();
+}
+
+template <class R>
+Attribute& AttributeTable::integer(std::string name, int R::*member) {
+    Attribute a;
+    a.m_name = std::move(name);
+    a.m_type = ValueType::Integer;
+    a.m_read = [member](Record& r, const std::vector<double>& x, const std::string&,
+                        std::string& why) {
+        if (x.size() != 1 || x[0] != static_cast<double>(static_cast<long long>(x[0]))) {
+            why = "expected a whole number";
+            return false;
+        }
+        static_cast<R&>(r).*member = static_cast<int>(x[0]);
+        return true;
+    };
+    a.m_numbers = [member](const Record& r) {
+        return std::vector<double>{double(static_cast<const R&>(r).*member)};
+    };
+    a.m_write = [member](const Record& r) {
+        return std::to_string(static_cast<const R&>(r).*member);
+    };
+    m_attributes.push_back(std::move(a));
+    return m_attributes.back();
+}
+
+template <class R>
+Attribute& AttributeTable::boolean(std::string name, bool R::*member) {
+    Attribute a;
+    a.m_name = std::move(name);
+    a.m_type = ValueType::Boolean;
+    a.m_read = [member](Record& r, const std::vector<double>&, const std::string& text,
+                        std::string& why) {
+        if (text == "true" || text == "1") {
+            static_cast<R&>(r).*member = true;
+        } else if (text == "false" || text == "0") {
+            static_cast<R&>(r).*member = false;
+        } else {
+            why = "expected true or false";
+            return false;
+        }
+        return true;
+    };
+    a.m_write = [member](const Record& r) {
+        return std::string(static_cast<const R&>(r).*member ? "true" : "false");
+    };
+    m_attributes.push_back(std::move(a));
+    return m_attributes.back();
+}
+
+template <class R, class C>
+void AttributeTable::children(std::string tag, std::vector<C> R::*member,
+                              std::shared_ptr<const AttributeTable> childTable, std::string doc) {
+    static_assert(std::is_base_of_v<Record, C>, "child records derive from Record");
+    ChildList c;
+    c.tag = std::move(tag);
+    c.doc = std::move(doc);
+    c.table = std::move(childTable);
+    c.append = [member](Record& r) -> Record& {
+        auto& v = static_cast<R&>(r).*member;
+        v.emplace_back();
+        return v.back();
+    };
+    c.size = [member](const Record& r) { return (static_cast<const R&>(r).*member).size(); };
+    c.at = [member](const Record& r, std::size_t i) -> const Record& {
+        return (static_cast<const R&>(r).*member)[i];
+    };
+    m_children.push_back(std::move(c));
+}
+
+}  // namespace handexo

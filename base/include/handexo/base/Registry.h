@@ -1,0 +1,61 @@
+#pragma once
+/// \file
+/// Maps XML element names to component types: their attribute table, a spec factory and a
+/// component factory. Filled by explicit calls (registerCoreTypes, registerMuscleTypes, ...) and
+/// by plugins.
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "handexo/base/Attribute.h"
+#include "handexo/base/Component.h"
+#include "handexo/base/ComponentSpec.h"
+
+namespace handexo {
+
+struct ComponentType {
+    std::string tag;  ///< XML element name, equal to the spec's kTypeName
+    std::string doc;  ///< one line: what the component models
+    std::shared_ptr<const AttributeTable> attributes;
+    std::function<std::unique_ptr<ComponentSpec>()> makeSpec;
+    std::function<std::unique_ptr<Component>(const ComponentSpec&)> build;
+};
+
+class Registry {
+public:
+    /// Registers component type C built from spec S (S::kTypeName is the XML tag).
+    template <class S, class C>
+    void add(std::string doc, std::shared_ptr<const AttributeTable> table) {
+        ComponentType t;
+        t.tag = S::kTypeName;
+        t.doc = std::move(doc);
+        t.attributes = std::move(table);
+        t.makeSpec = [] { return std::make_unique<S>(); };
+        t.build = [](const ComponentSpec& s) {
+            return std::unique_ptr<Component>(new C(static_cast<const S&>(s)));
+        };
+        add(std::move(t));
+    }
+    void add(ComponentType type);
+
+    const ComponentType* find(const std::string& tag) const;
+    /// Like find, but throws std::logic_error for a type nobody registered.
+    const ComponentType& get(const std::string& tag) const;
+    std::vector<std::string> tags() const;
+
+private:
+    std::map<std::string, ComponentType> m_types;
+};
+
+/// Attribute-wise equality of two specs of one registered type (names, values, child lists).
+bool sameSpec(const Registry& registry, const ComponentSpec& a, const ComponentSpec& b);
+
+/// Sets attribute `attribute` of `spec` from text (as the XML would give it; NAME_deg accepted).
+/// Throws InputError naming the component and attribute when the value is not acceptable.
+void setAttribute(const Registry& registry, ComponentSpec& spec, const std::string& attribute,
+                  const std::string& value);
+
+}  // namespace handexo

@@ -1,0 +1,70 @@
+#include "handexo/base/Registry.h"
+
+#include <stdexcept>
+
+namespace handexo {
+
+void Registry::add(ComponentType type) {
+    const std::string tag = type.tag;
+    if (!m_types.emplace(tag, std::move(type)).second)
+        throw std::logic_error("component type '" + tag + "' registered twice");
+}
+
+const ComponentType* Registry::find(const std::string& tag) const {
+    const auto it = m_types.find(tag);
+    return it == m_types.end() ? nullptr : &it->second;
+}
+
+const ComponentType& Registry::get(const std::string& tag) const {
+    if (const ComponentType* t = find(tag)) return *t;
+    throw std::logic_error("component type '" + tag + "' is not registered");
+}
+
+std::vector<std::string> Registry::tags() const {
+    std::vector<std::string> t;
+    for (const auto& [tag, type] : m_types) t.push_back(tag);
+    return t;
+}
+
+namespace {
+bool sameRecord(const AttributeTable& table, const Record& a, const Record& b) {
+    for (const auto& attribute : table.attributes())
+        if (attribute.format(a) != attribute.format(b)) return false;
+    for (const auto& list : table.childLists()) {
+        if (list.size(a) != list.size(b)) return false;
+        for (std::size_t i = 0; i < list.size(a); ++i)
+            if (!sameRecord(*list.table, list.at(a, i), list.at(b, i))) return false;
+    }
+    return true;
+}
+}  // namespace
+
+bool sameSpec(const Registry& registry, const ComponentSpec& a, const ComponentSpec& b) {
+    if (a.typeName() != b.typeName() || a.name != b.name) return false;
+    return sameRecord(*registry.get(a.typeName()).attributes, a, b);
+}
+
+void setAttribute(const Registry& registry, ComponentSpec& spec, const std::string& attribute,
+                  const std::string& value) {
+    const AttributeTable& table = *registry.get(spec.typeName()).attributes;
+    std::string name = attribute;
+    bool degrees = false;
+    const Attribute* a = table.find(name);
+    if (!a && name.size() > 4 && name.compare(name.size() - 4, 4, "_deg") == 0) {
+        name = name.substr(0, name.size() - 4);
+        a = table.find(name);
+        degrees = a && a->acceptsDegrees();
+        if (!degrees) a = nullptr;
+    }
+    if (!a) {
+        std::string message = "has no attribute '" + attribute + "'";
+        const std::string guess = closestName(attribute, table.names());
+        if (!guess.empty()) message += "; did you mean '" + guess + "'?";
+        throw InputError(spec.where, spec.typeName(), spec.name, message);
+    }
+    std::string why;
+    if (!a->parse(spec, value, degrees, why))
+        throw InputError(spec.where, spec.typeName(), spec.name, attribute + " " + why);
+}
+
+}  // namespace handexo

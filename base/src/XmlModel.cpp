@@ -1,0 +1,261 @@
+#include "handexo/base/XmlModel.h"
+
+#include <tinyxml2.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "handexo/base/AtomicFile.h"
+
+namespace handexo {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kRootTag = "handexo";
+constexpr const char* kIncludeTag = "include";
+
+class Reader {
+public:
+    Reader(const Registry& registry, ModelSpec& out, Diagnostics& diagnostics)
+        : m_registry(registry), m_out(out), m_diagnostics(diagnostics) {}
+
+    void readFile(const std::string& path, const SourceLocation& includedFrom) {
+        std::error_code ec;
+        const fs::path canonical = fs::weakly_canonical(fs::absolute(path), ec);
+        for (const auto& open : m_stack) {
+            if (open == canonical) {
+                m_diagnostics.error(includedFrom, "include", "",
+                                    "include cycle: '" + path + "' is already being read");
+                return;
+            }
+        }
+        std::ifstream in(path, std::ios::binary);
+        if (!in) {
+            const std::string what = includedFrom.file.empty() ? "cannot open model file '"
+                                                               : "cannot open included file '";
+            m_diagnostics.error(includedFrom.file.empty() ? SourceLocation{path, 0} : includedFrom,
+                                "", "", what + path + "'");
+            return;
+        }
+        std::ostringstream text;
+        text << in.rdbuf();
+        m_stack.push_back(canonical);
+        readText(text.str(), path);
+        m_stack.pop_back();
+    }
+
+    void readText(const std::string& xml, const std::string& file) {
+        tinyxml2::XMLDocument doc;
+        if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS) {
+            // tinyxml2's text repeats the name and line; keep what follows them
+            std::string detail = doc.ErrorStr() ? doc.ErrorStr() : "";
+            const auto cut = detail.find(": ", detail.find("Line number="));
+            detail = cut == std::string::npos ? "" : " (" + detail.substr(cut + 2) + ")";
+            m_diagnostics.error({file, doc.ErrorLineNum()}, "", "",
+                                std::string("malformed XML: ") + doc.ErrorName() + detail);
+            return;
+        }
+        const tinyxml2::XMLElement* root = doc.RootElement();
+        if (!root || std::string(root->Name()) != kRootTag) {
+            m_diagnostics.error(
+                {file, root ? root->GetLineNum() : 1}, "", "",
+                std::string("the root element must be <") + kRootTag + " version=\"1\">");
+            return;
+        }
+        const char* version = root->Attribute("version");
+        if (!version) {
+            m_diagnostics.error({file, root->GetLineNum()}, kRootTag, "",
+                                "missing required attribute 'version' (this build reads version " +
+                                    std::to_string(kModelFileVersion) + ")");
+        } else if (std::string(version) != std::to_string(kModelFileVersion)) {
+            m_diagnostics.error({file, root->GetLineNum()}, kRootTag, "",
+                                std::string("unsupported file version '") + version +
+                                    "' (this build reads version " +
+                                    std::to_string(kModelFileVersion) + ")");
+            return;
+        }
+        for (auto* a = root->FirstAttribute(); a; a = a->Next()) {
+            if (std::string(a->Name()) != "version")
+                m_diagnostics.error({file, root->GetLineNum()}, kRootTag, "",
+                                    std::string("unknown attribute '") + a->Name() + "'");
+        }
+        for (auto* e = root->FirstChildElement(); e && !m_diagnostics.full();
+             e = e->NextSiblingElement()) {
+            readElement(*e, file);
+        }
+    }
+
+private:
+    void readElement(const tinyxml2::XMLElement& e, const std::string& file) {
+        const std::string tag = e.Name();
+        const SourceLocation where{file, e.GetLineNum()};
+        if (tag == kIncludeTag) {
+            readInclude(e, where);
+            return;
+        }
+        const ComponentType* type = m_registry.find(tag);
+        if (!type) {
+            std::vector<std::string> known = m_registry.tags();
+            known.push_back(kIncludeTag);
+            const std::string guess = closestName(tag, known);
+            const char* name = e.Attribute("name");
+            m_diagnostics.error(where, tag, name ? name : "",
+                                "unknown element <" + tag + ">" +
+                                    (guess.empty() ? "" : "; did you mean <" + guess + ">?"));
+            return;
+        }
+        std::unique_ptr<ComponentSpec> spec = type->makeSpec();
+        spec->where = where;
+        const char* name = e.Attribute("name");
+        if (!name || !*name) {
+            m_diagnostics.error(where, tag, "", "missing required attribute 'name'");
+        } else {
+            spec->name = name;
+        }
+        readAttributes(e, *type->attributes, *spec, tag, spec->name, where, true);
+        m_out.add(std::move(spec));
+    }
+
+    void readInclude(const tinyxml2::XMLElement& e, const SourceLocation& where) {
+        const char* file = e.Attribute("file");
+        if (!file || !*file) {
+            m_diagnostics.error(where, kIncludeTag, "", "missing required attribute 'file'");
+            return;
+        }
+        for (auto* a = e.FirstAttribute(); a; a = a->Next()) {
+            if (std::string(a->Name()) != "file")
+                m_diagnostics.error(where, kIncludeTag, "",
+                                    std::string("unknown attribute '") + a->Name() + "'");
+        }
+        fs::path target(file);
+        if (target.is_relative()) target = fs::path(where.file).parent_path() / target;
+        readFile(target.lexically_normal().string(), where);
+    }
+
+    // attributes and child elements of a component (hasName) or of one of its children
+    void readAttributes(const tinyxml2::XMLElement& e, const AttributeTable& table, Record& record,
+                        const std::string& type, const std::string& name,
+                        const SourceLocation& where, bool hasName) {
+        std::set<std::string> seen;
+        for (auto* a = e.FirstAttribute(); a; a = a->Next()) {
+            std::string key = a->Name();
+            if (hasName && key == "name") continue;
+            bool degrees = false;
+            const Attribute* attribute = table.find(key);
+            if (!attribute && key.size() > 4 && key.compare(key.size() - 4, 4, "_deg") == 0) {
+                attribute = table.find(key.substr(0, key.size() - 4));
+                degrees = attribute && attribute->acceptsDegrees();
+                if (!degrees) attribute = nullptr;
+            }
+            if (!attribute) {
+                std::vector<std::string> known = table.names();
+                if (hasName) known.push_back("name");
+                const std::string guess = closestName(key, known);
+                m_diagnostics.error(where, type, name,
+                                    "unknown attribute '" + key + "'" +
+                                        (guess.empty() ? "" : "; did you mean '" + guess + "'?"));
+                continue;
+            }
+            if (!seen.insert(attribute->name()).second) {
+                m_diagnostics.error(
+                    where, type, name,
+                    "'" + attribute->name() + "' is given twice (in rad and in deg)");
+                continue;
+            }
+            std::string why;
+            if (!attribute->parse(record, a->Value(), degrees, why))
+                m_diagnostics.error(where, type, name, key + " " + why);
+        }
+        for (const auto& attribute : table.attributes()) {
+            if (attribute.isRequired() && !seen.count(attribute.name()))
+                m_diagnostics.error(where, type, name,
+                                    "missing required attribute '" + attribute.name() + "'");
+        }
+        for (auto* child = e.FirstChildElement(); child; child = child->NextSiblingElement()) {
+            const std::string tag = child->Name();
+            const ChildList* list = nullptr;
+            for (const auto& l : table.childLists())
+                if (l.tag == tag) list = &l;
+            const SourceLocation childWhere{where.file, child->GetLineNum()};
+            if (!list) {
+                std::vector<std::string> known;
+                for (const auto& l : table.childLists()) known.push_back(l.tag);
+                const std::string guess = closestName(tag, known);
+                m_diagnostics.error(childWhere, type, name,
+                                    "unknown child element <" + tag + ">" +
+                                        (guess.empty() ? "" : "; did you mean <" + guess + ">?"));
+                continue;
+            }
+            Record& childRecord = list->append(record);
+            childRecord.where = childWhere;
+            readAttributes(*child, *list->table, childRecord, type, name, childWhere, false);
+        }
+    }
+
+    const Registry& m_registry;
+    ModelSpec& m_out;
+    Diagnostics& m_diagnostics;
+    std::vector<fs::path> m_stack;
+};
+
+void writeRecord(tinyxml2::XMLElement& e, const AttributeTable& table, const Record& record) {
+    for (const auto& a : table.attributes()) {
+        const std::string value = a.format(record);
+        if (!a.isRequired() && value == table.defaultText(a)) continue;
+        e.SetAttribute(a.name().c_str(), value.c_str());
+    }
+    for (const auto& list : table.childLists()) {
+        for (std::size_t i = 0; i < list.size(record); ++i) {
+            tinyxml2::XMLElement* child = e.InsertNewChildElement(list.tag.c_str());
+            writeRecord(*child, *list.table, list.at(record, i));
+        }
+    }
+}
+
+}  // namespace
+
+ModelSpec readModelFile(const std::string& path, const Registry& registry) {
+    ModelSpec spec;
+    spec.sourceFile = path;
+    Diagnostics diagnostics;
+    Reader(registry, spec, diagnostics).readFile(path, {});
+    diagnostics.throwIfErrors();
+    return spec;
+}
+
+ModelSpec readModelString(const std::string& xml, const Registry& registry,
+                          const std::string& fileName) {
+    ModelSpec spec;
+    spec.sourceFile = fileName;
+    Diagnostics diagnostics;
+    Reader(registry, spec, diagnostics).readText(xml, fileName);
+    diagnostics.throwIfErrors();
+    return spec;
+}
+
+std::string writeModelXml(const ModelSpec& spec, const Registry& registry) {
+    tinyxml2::XMLDocument doc;
+    doc.InsertEndChild(doc.NewDeclaration());
+    tinyxml2::XMLElement* root = doc.NewElement(kRootTag);
+    root->SetAttribute("version", kModelFileVersion);
+    doc.InsertEndChild(root);
+    for (std::size_t i = 0; i < spec.size(); ++i) {
+        const ComponentSpec& s = spec.at(i);
+        tinyxml2::XMLElement* e = root->InsertNewChildElement(s.typeName().c_str());
+        e->SetAttribute("name", s.name.c_str());
+        writeRecord(*e, *registry.get(s.typeName()).attributes, s);
+    }
+    tinyxml2::XMLPrinter printer;
+    doc.Print(&printer);
+    return printer.CStr();
+}
+
+void writeModelFile(const ModelSpec& spec, const Registry& registry, const std::string& path) {
+    writeFileAtomically(path, writeModelXml(spec, registry));
+}
+
+}  // namespace handexo

@@ -1,0 +1,207 @@
+#include "handexo/paper/PaperFigures.h"
+
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+#include <thread>
+
+#include "handexo/base/AtomicFile.h"
+#include "handexo/signal/Figures.h"
+
+namespace handexo {
+
+namespace {
+
+constexpr double kDeg = 57.29577951308232;
+
+struct Series {
+    std::string caseId, column, title;
+    double scale = 1;
+    int dash = 1;  // gnuplot dash type
+    std::string colour;
+};
+
+struct Panel {
+    std::string title, ylabel;
+    std::vector<Series> series;
+};
+
+std::string quoted(const std::string& s) {
+    return "'" + s + "'";
+}
+
+// paper-like styles: passive black, then distinct colours; the paper dashes the passive line
+Series line(const std::string& id, const std::string& column, const std::string& title, int index,
+            double scale = 1) {
+    static const char* colours[] = {"#000000", "#1f77b4", "#d62728",
+                                    "#2ca02c", "#9467bd", "#ff7f0e"};
+    return {id, column, title, scale, index == 0 ? 2 : 1, colours[index % 6]};
+}
+
+std::string plots(const std::vector<Panel>& panels, int columns, const std::string& title) {
+    std::ostringstream out;
+    const int rows = (int(panels.size()) + columns - 1) / columns;
+    out << "set multiplot layout " << rows << "," << columns << " title " << quoted(title) << "\n";
+    for (const Panel& p : panels) {
+        out << "set title " << quoted(p.title) << "\nset ylabel " << quoted(p.ylabel) << "\nplot ";
+        for (std::size_t i = 0; i < p.series.size(); ++i) {
+            const Series& s = p.series[i];
+            out << (i ? ", \\\n     " : "") << quoted("../cases/" + s.caseId + "/timeseries.csv")
+                << " every 3 using 'time':(column(" << quoted(s.column) << ")*" << s.scale
+                << ") with lines lw 2 dt " << s.dash << " lc rgb " << quoted(s.colour) << " title "
+                << quoted(s.title);
+        }
+        out << "\n";
+    }
+    out << "unset multiplot\n";
+    return out.str();
+}
+
+std::string header(const std::string& name, int width, int height) {
+    return "set datafile separator ','\nset datafile columnheaders\nset grid\n"
+           "set key top right font ',9'\nset xlabel 'time (s)'\n"
+           "set terminal pngcairo size " +
+           std::to_string(width) + "," + std::to_string(height) +
+           " font 'sans,10' noenhanced\nset output " + quoted(name + ".png") + "\n";
+}
+
+std::string svg(const std::string& name, int width, int height) {
+    return "set terminal svg size " + std::to_string(width) + "," + std::to_string(height) +
+           " font 'sans,10' noenhanced\nset output " + quoted(name + ".svg") + "\n";
+}
+
+std::string lineFigure(const std::string& name, const std::string& title,
+                       const std::vector<Panel>& panels, int columns) {
+    const int rows = (int(panels.size()) + columns - 1) / columns;
+    const int width = 620 * columns, height = 300 * rows + 50;
+    const std::string body = plots(panels, columns, title);
+    return "# " + title + "\n# handexo paper: drawn from the case folders; redraw with gnuplot " +
+           name + ".gp\n" + header(name, width, height) + body + svg(name, width, height) + body +
+           "unset output\n";
+}
+
+std::string activationFigure(const std::string& name) {
+    const std::string body =
+        "set style data histograms\nset style histogram clustered gap 1\n"
+        "set style fill solid 0.8 border -1\nset boxwidth 0.9\nset xtics rotate by -35\n"
+        "set yrange [0:*]\nset xlabel ''\nset ylabel 'mean activation (time mean of the group "
+        "mean)'\nset title 'Fig. 11: mean flexor and extensor activation per case'\n"
+        "plot '../paper_summary.csv' using 'mean_activation_flexors':xtic(1) title 'flexors "
+        "(FDS, FDP, FDI)' lc rgb '#d62728', \\\n     '' using 'mean_activation_extensors' title "
+        "'extensors (EDC, EI)' lc rgb '#1f77b4'\n";
+    return "# Fig. 11\n# handexo paper: drawn from paper_summary.csv; redraw with gnuplot " + name +
+           ".gp\nset datafile separator ','\nset datafile columnheaders\nset grid y\n"
+           "set key top left font ',9'\nset terminal pngcairo size 900,450 font 'sans,10' "
+           "noenhanced\n"
+           "set output " +
+           quoted(name + ".png") + "\n" + body + svg(name, 900, 450) + body + "unset output\n";
+}
+
+// gnuplot on DIR/NAME.gp: "" when it drew, else the problem, named
+std::string gnuplot(const std::string& dir, const std::string& name) {
+    std::string why;
+    return signal::runGnuplot(dir, name, why) ? "" : name + ": " + why;
+}
+
+}  // namespace
+
+std::vector<std::string> drawStabilityMap(
+    const std::string& dir, const std::string& map,
+    const std::vector<std::pair<std::string, std::string>>& boundaries) {
+    std::ostringstream body;
+    body << "set title 'Peak ring force z (N), admittance control, c = 0.01, kd = 0; x: "
+            "oscillating ("
+         << map << ")'\n"
+         << "set xlabel 'kp (N m/rad)'\nset ylabel 'virtual mass m (kg)'\n"
+         << "set xtics ('0.1' -1, '0.3' log10(0.3), '1' 0, '3' log10(3), '10' 1)\n"
+         << "set ytics ('0.0003' log10(0.0003), '0.001' -3, '0.01' -2, '0.1' -1, '1' 0, '10' 1)\n"
+         << "set cbrange [0:3]\nset cblabel 'peak ring force z (N), capped at 3'\n"
+         << "set palette defined (0 '#2166ac', 1 '#f7f7f7', 2 '#b2182b')\nset key outside "
+            "right bottom font ',9'\nset xrange [-1.1:1.1]\nset yrange [log10(0.0003)-0.2:1.2]\n"
+         << "plot '" << map
+         << "_map.csv' using 'log10_kp':'log10_m':(column('peak_ring_force_z') "
+            "> 3 ? 3 : column('peak_ring_force_z')) with image notitle, \\\n"
+         << "     '' using 'log10_kp':(column('oscillating') > 0 ? column('log10_m') : NaN) with "
+            "points pt 2 ps 1.2 lc rgb 'black' title 'oscillating'";
+    const char* colours[] = {"#000000", "#1b7837", "#762a83"};
+    for (std::size_t i = 0; i < boundaries.size(); ++i)
+        body << ", \\\n     '" << boundaries[i].first
+             << "_boundary.csv' using 'log10_kp':'log10_smallest_calm_m' with linespoints lw 2 "
+                "pt 7 lc rgb '"
+             << colours[i % 3] << "' title 'smallest calm m, " << boundaries[i].second << "'";
+    body << "\n";
+    const std::string name = "stability_map";
+    const std::string script =
+        "# the stability map; drawn by handexo paper --stability-map from the CSV files here\n"
+        "set datafile separator ','\nset datafile columnheaders\n"
+        "set terminal pngcairo size 1000,650 font 'sans,10' noenhanced\nset output '" +
+        name + ".png'\n" + body.str() +
+        "set terminal svg size 1000,650 font 'sans,10' "
+        "noenhanced\nset output '" +
+        name + ".svg'\n" + body.str() + "unset output\n";
+    writeFileAtomically(dir + "/" + name + ".gp", script);
+    std::vector<std::string> problems;
+    if (auto p = gnuplot(dir, name); !p.empty()) problems.push_back(p);
+    return problems;
+}
+
+std::vector<std::string> drawPaperFigures(const std::string& dir) {
+    namespace fs = std::filesystem;
+    const std::string figures = dir + "/figures";
+    fs::create_directories(figures);
+    const std::string p = "passive";
+    auto kpSeries = [&](const std::string& mass, const std::vector<std::string>& gains,
+                        const std::string& column, const std::string& unit, double scale) {
+        Panel panel{"m = " + mass + " kg", unit, {line(p, column, "passive", 0, scale)}};
+        for (std::size_t i = 0; i < gains.size(); ++i)
+            panel.series.push_back(
+                line("m" + mass + "_kp" + gains[i], column, "kp = " + gains[i], int(i) + 1, scale));
+        return panel;
+    };
+    auto massSeries = [&](const std::string& column, const std::string& unit, double scale) {
+        Panel panel{"kp = 1", unit, {line(p, column, "passive", 0, scale)}};
+        int i = 1;
+        for (const char* m : {"0.01", "0.1", "1", "10"})
+            panel.series.push_back(
+                line(std::string("m") + m + "_kp1", column, std::string("m = ") + m, i++, scale));
+        return panel;
+    };
+    const std::vector<std::string> gains01 = {"0.1", "1", "2"},
+                                   gains001 = {"0.1", "0.5", "1", "1.5"};
+    std::vector<std::pair<std::string, std::string>> scripts = {
+        {"fig7", lineFigure("fig7", "Fig. 7: passive mode, finger and motor",
+                            {{"angles",
+                              "angle (deg)",
+                              {line(p, "mcp_flexion", "MCP flexion", 1, kDeg),
+                               line(p, "motor_angle", "motor", 2, kDeg)}},
+                             {"speeds",
+                              "speed (deg/s)",
+                              {line(p, "mcp_flexion_speed", "MCP flexion", 1, kDeg),
+                               line(p, "motor_speed", "motor", 2, kDeg)}}},
+                            1)},
+        {"fig8", lineFigure("fig8", "Fig. 8: ring force z, admittance control by kp",
+                            {kpSeries("0.1", gains01, "ring_force_z", "ring force z (N)", 1),
+                             kpSeries("0.01", gains001, "ring_force_z", "ring force z (N)", 1)},
+                            2)},
+        {"fig9", lineFigure("fig9", "Fig. 9: ring force z by virtual mass",
+                            {massSeries("ring_force_z", "ring force z (N)", 1)}, 1)},
+        {"fig10", lineFigure("fig10", "Fig. 10: motor torque",
+                             {kpSeries("0.01", gains001, "motor_torque", "motor torque (N m)", 1),
+                              massSeries("motor_torque", "motor torque (N m)", 1)},
+                             2)},
+        {"fig11", activationFigure("fig11")}};
+    std::vector<std::string> problems;
+    // gnuplot runs are independent processes: side by side
+    std::vector<std::string> results(scripts.size());
+    std::vector<std::thread> runs;
+    for (std::size_t i = 0; i < scripts.size(); ++i) {
+        writeFileAtomically(figures + "/" + scripts[i].first + ".gp", scripts[i].second);
+        runs.emplace_back([&, i] { results[i] = gnuplot(figures, scripts[i].first); });
+    }
+    for (auto& t : runs) t.join();
+    for (const auto& r : results)
+        if (!r.empty()) problems.push_back(r);
+    return problems;
+}
+
+}  // namespace handexo

@@ -1,0 +1,233 @@
+#include "handexo/paper/PaperReport.h"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "handexo/base/AtomicFile.h"
+#include "handexo/base/Diagnostics.h"
+#include "handexo/studies/SweepSummary.h"
+
+namespace handexo {
+
+namespace {
+
+std::string fmt(const char* format, double v) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, format, v);
+    return buffer;
+}
+
+std::string number(double v) {
+    return std::isnan(v) ? "" : fmt("%.15g", v);
+}
+
+double get(const PaperCase& c, const std::string& key) {
+    const auto it = c.summary.find(key);
+    return it == c.summary.end() || !it->is_number() ? NAN : it->get<double>();
+}
+
+bool oscillates(const PaperCase& c) {
+    return c.summary.value("oscillating", false);
+}
+
+struct Finder {
+    const std::vector<PaperCase>& cases;
+    const PaperCase& passive() const {
+        for (const auto& c : cases)
+            if (c.mode == "passive") return c;
+        throw InputError("paper comparison: no passive case");
+    }
+    const PaperCase* find(double m, double kp) const {
+        for (const auto& c : cases)
+            if (c.mode == "admittance" && std::abs(c.m - m) < 1e-12 * m &&
+                std::abs(c.kp - kp) < 1e-12 * std::max(1.0, kp))
+                return &c;
+        return nullptr;
+    }
+    const PaperCase& at(double m, double kp) const {
+        if (const PaperCase* c = find(m, kp)) return *c;
+        throw InputError("paper comparison: no admittance case with m = " + number(m) +
+                         " and kp = " + number(kp));
+    }
+};
+
+std::string yesNo(bool b) {
+    return b ? "yes" : "no";
+}
+
+}  // namespace
+
+std::vector<PaperCase> readPaperCases(const SweepPlan& plan, const std::string& dir) {
+    std::vector<PaperCase> cases;
+    for (const SweepCase& sc : plan.cases) {
+        const CaseOutcome o = readCaseOutcome(dir, sc);
+        if (o.status != CaseOutcome::Status::Done)
+            throw InputError("case '" + sc.id + "' did not run (" + toString(o.status) + ")" +
+                             (o.message.empty() ? "" : ": " + o.message));
+        PaperCase c;
+        c.id = sc.id;
+        c.summary = o.summary;
+        const auto& parameters = o.summary.at("parameters");
+        c.mode =
+            parameters.value("controller", "") == "PassiveController" ? "passive" : "admittance";
+        if (c.mode == "admittance")
+            for (auto [name, slot] : {std::pair<const char*, double*>{"m", &c.m},
+                                      {"c", &c.c},
+                                      {"kp", &c.kp},
+                                      {"kd", &c.kd}})
+                *slot = parameters.value(name, std::numeric_limits<double>::quiet_NaN());
+        c.closingMeanTorque =
+            o.summary.value("mean_motor_torque_closing", std::numeric_limits<double>::quiet_NaN());
+        cases.push_back(std::move(c));
+    }
+    return cases;
+}
+
+void writePaperSummary(const std::vector<PaperCase>& cases, const std::string& path) {
+    std::vector<std::vector<std::string>> rows;
+    std::vector<nlohmann::json> summaries;
+    for (const auto& c : cases) {
+        rows.push_back({c.id, c.mode, number(c.m), number(c.c), number(c.kp), number(c.kd)});
+        summaries.push_back(c.summary);
+    }
+    writeFileAtomically(path, summaryCsv({"case", "mode", "m", "c", "kp", "kd"}, rows, summaries));
+}
+
+std::vector<PaperClaim> comparePaper(const std::vector<PaperCase>& cases) {
+    const Finder f{cases};
+    const PaperCase& passive = f.passive();
+    std::vector<PaperClaim> rows;
+    const double passivePeak = get(passive, "peak_ring_force_z");
+    rows.push_back({"passive: peak ring force over the cycle (N)", "slightly under 1.45",
+                    fmt("%.3f", passivePeak), fmt("%+.3f", passivePeak - 1.45),
+                    passivePeak <= 1.45 && passivePeak > 1.35,
+                    "calibrated (models/README.md): the ring station and motor damping"});
+    const double angle = get(passive, "peak_motor_angle_deg");
+    rows.push_back({"passive: peak motor angle (deg)", "slightly under 14", fmt("%.2f", angle),
+                    fmt("%+.2f", angle - 14), angle < 14 && angle > 13, "calibrated"});
+
+    // the best assistance among the admittance cases, both ways
+    for (const auto& [key, what] : std::vector<std::pair<std::string, std::string>>{
+             {"peak_ring_force_z", "over the cycle"}, {"peak_ring_force_z_closing", "closing"}}) {
+        const PaperCase* best = nullptr;
+        for (const auto& c : cases)
+            if (c.mode == "admittance" && !oscillates(c) &&
+                (!best || get(c, key) < get(*best, key)))
+                best = &c;
+        const PaperCase& paperBest = f.at(0.01, 1);
+        const double ours = get(paperBest, key), base = get(passive, key);
+        const double reduction = 100 * (1 - ours / base);
+        rows.push_back({"m = 0.01, kp = 1: peak ring force, " + what + " (N)",
+                        "0.52 (the smallest)", fmt("%.3f", ours), fmt("%+.3f", ours - 0.52),
+                        std::abs(ours - 0.52) < 0.1 && best == &paperBest,
+                        best ? "smallest of our calm cases: " + best->id + " at " +
+                                   fmt("%.3f", get(*best, key)) + " N"
+                             : "every admittance case oscillates"});
+        rows.push_back({"m = 0.01, kp = 1: reduction from passive, " + what, "more than 64 %",
+                        fmt("%.1f %%", reduction), fmt("%+.1f points", reduction - 64),
+                        reduction > 64, "1 - peak / passive peak (" + fmt("%.3f", base) + " N)"});
+    }
+
+    // oscillation
+    const PaperCase& m01kp2 = f.at(0.1, 2);
+    const std::string sustained =
+        "the index measures sustained high-frequency force; early transients show in Fig. 8";
+    rows.push_back({"m = 0.1, kp = 2 oscillates", "yes", yesNo(oscillates(m01kp2)),
+                    "oscillation index " + fmt("%.3f", get(m01kp2, "oscillation_index")),
+                    oscillates(m01kp2), sustained});
+    const PaperCase* above = nullptr;
+    for (const auto& c : cases)
+        if (c.mode == "admittance" && std::abs(c.m - 0.01) < 1e-12 && c.kp > 1 &&
+            (!above || c.kp > above->kp))
+            above = &c;
+    if (!above) throw InputError("paper comparison: no case with m = 0.01 and kp above 1");
+    rows.push_back({"m = 0.01, kp = " + number(above->kp) + " (above 1) oscillates", "yes",
+                    yesNo(oscillates(*above)),
+                    "oscillation index " + fmt("%.3f", get(*above, "oscillation_index")),
+                    oscillates(*above), sustained});
+    bool calm = true;
+    std::string calmList;
+    for (auto [m, kp] : std::vector<std::pair<double, double>>{
+             {0.1, 0.1}, {0.1, 1}, {0.01, 0.1}, {0.01, 0.5}, {0.01, 1}}) {
+        calm = calm && !oscillates(f.at(m, kp));
+        calmList +=
+            (calmList.empty() ? "" : ", ") + fmt("%.3f", get(f.at(m, kp), "oscillation_index"));
+    }
+    rows.push_back({"kp up to 1 (m = 0.1 and 0.01) does not oscillate", "yes", yesNo(calm),
+                    "indices " + calmList, calm, ""});
+
+    // trends
+    const double p01 = get(f.at(0.1, 0.1), "peak_ring_force_z"),
+                 p1 = get(f.at(0.1, 1), "peak_ring_force_z");
+    rows.push_back({"m = 0.1: kp 0.1 -> 1 lowers the peak force", "yes",
+                    fmt("%.3f", p01) + " -> " + fmt("%.3f", p1) + " N", fmt("%+.3f N", p1 - p01),
+                    p1 < p01, ""});
+    std::string masses;
+    bool increasing = true;
+    double previous = -1;
+    for (double m : {0.01, 0.1, 1.0, 10.0}) {
+        const double peak = get(f.at(m, 1), "peak_ring_force_z");
+        masses += (masses.empty() ? "" : ", ") + fmt("%.3f", peak);
+        increasing = increasing && peak > previous;
+        previous = peak;
+    }
+    rows.push_back(
+        {"kp = 1: a larger m gives less assistance (peak force for m = 0.01, 0.1, 1, 10)",
+         "yes, increasing", masses + " N", "", increasing, ""});
+    const PaperCase& m10 = f.at(10, 1);
+    const PaperCase& m001 = f.at(0.01, 1);
+    const bool opposite = m10.closingMeanTorque * m001.closingMeanTorque < 0;
+    rows.push_back({"m = 10: motor torque while closing, opposite to the assistive cases",
+                    "yes (resistance)",
+                    fmt("%+.4f", m10.closingMeanTorque) + " vs " +
+                        fmt("%+.4f", m001.closingMeanTorque) + " N*m (m = 0.01)",
+                    "", opposite, "time means over the closing phase"});
+    const double p10 = get(m10, "peak_ring_force_z");
+    rows.push_back({"m = 10: peak ring force above passive (N)", "yes (resistance)",
+                    fmt("%.3f", p10), fmt("%+.3f vs passive", p10 - passivePeak), p10 > passivePeak,
+                    ""});
+
+    // activations
+    for (const auto& [key, group] : std::vector<std::pair<std::string, std::string>>{
+             {"mean_activation_flexors", "flexors"}, {"mean_activation_extensors", "extensors"}}) {
+        const double a0 = get(passive, key), a1 = get(m001, key), a10 = get(m10, key);
+        rows.push_back({"m = 0.01, kp = 1: mean " + group + " activation below passive", "yes",
+                        fmt("%.4f", a1) + " vs " + fmt("%.4f", a0),
+                        fmt("%+.1f %%", 100 * (a1 / a0 - 1)), a1 < a0, ""});
+        rows.push_back({"m = 10: mean " + group + " activation above passive", "yes",
+                        fmt("%.4f", a10) + " vs " + fmt("%.4f", a0),
+                        fmt("%+.1f %%", 100 * (a10 / a0 - 1)), a10 > a0, ""});
+    }
+    return rows;
+}
+
+std::string paperComparisonMarkdown(const std::vector<PaperClaim>& claims) {
+    std::ostringstream out;
+    out << "# handexo against the paper (section 3.2)\n\n"
+           "Each number or statement of the paper beside ours. Nothing here is tuned to agree: "
+           "the passive peak force and motor angle are the calibration targets (models/README.md), "
+           "everything else is a prediction. Peak ring force is max |F_z| on the index ring; "
+           "\"closing\" is the part of the cycle where the MCP flexes.\n\n"
+           "| quantity | paper | handexo | difference | agrees | note |\n"
+           "|---|---|---|---|---|---|\n";
+    int disagreements = 0;
+    for (const auto& c : claims) {
+        out << "| " << c.quantity << " | " << c.paper << " | " << c.ours << " | " << c.difference
+            << " | " << (c.agrees ? "yes" : "**no**") << " | " << c.note << " |\n";
+        disagreements += c.agrees ? 0 : 1;
+    }
+    out << "\n"
+        << claims.size() - disagreements << " of " << claims.size()
+        << " agree. Where we disagree:\n\n";
+    for (const auto& c : claims)
+        if (!c.agrees)
+            out << "- " << c.quantity << ": the paper says " << c.paper << ", we get " << c.ours
+                << ".\n";
+    return out.str();
+}
+
+}  // namespace handexo

@@ -1,0 +1,160 @@
+// Every class of bad input is reported as FILE:LINE: error: COMPONENT 'NAME': message.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/CoreTestUtil.h"
+#include "handexo/base/XmlModel.h"
+#include "handexo/core/Body.h"
+
+using namespace handexo;
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kBody = "<Body name=\"b\" mass=\"1\" inertia=\"1 1 1 0 0 0\"/>";
+
+// reading (and, when it reads, building) the elements; the InputError's text
+std::string errorsOf(const std::string& elements) {
+    const auto r = test::coreRegistry();
+    return test::inputErrorOf(
+        [&] { Model m(readModelString(test::modelXml(elements), r, "m.xml"), r); });
+}
+
+fs::path writeFile(const fs::path& path, const std::string& text) {
+    fs::create_directories(path.parent_path());
+    std::ofstream(path) << text;
+    return path;
+}
+
+}  // namespace
+
+TEST(XmlModel, MalformedXml) {
+    const auto r = test::coreRegistry();
+    const std::string message = test::inputErrorOf([&] {
+        readModelString("<handexo version=\"1\">\n<Body name=\"b\" mass=\"1\">\n</handexo>\n", r,
+                        "m.xml");
+    });
+    // tinyxml2 reports the line of the element left open
+    EXPECT_EQ(message,
+              "m.xml:2: error: malformed XML: XML_ERROR_MISMATCHED_ELEMENT (XMLElement name=Body)");
+}
+
+TEST(XmlModel, RootAndVersion) {
+    const auto r = test::coreRegistry();
+    EXPECT_EQ(test::inputErrorOf([&] { readModelString("<model/>", r, "m.xml"); }),
+              "m.xml:1: error: the root element must be <handexo version=\"1\">");
+    EXPECT_EQ(test::inputErrorOf([&] { readModelString("<handexo/>", r, "m.xml"); }),
+              "m.xml:1: error: handexo: missing required attribute 'version' (this build reads "
+              "version 1)");
+    EXPECT_EQ(test::inputErrorOf([&] { readModelString("<handexo version=\"2\"/>", r, "m.xml"); }),
+              "m.xml:1: error: handexo: unsupported file version '2' (this build reads version 1)");
+}
+
+TEST(XmlModel, UnknownElementSuggestsTheClosestType) {
+    EXPECT_EQ(errorsOf("<Bdy name=\"b\" mass=\"1\"/>"),
+              "m.xml:2: error: Bdy 'b': unknown element <Bdy>; did you mean <Body>?");
+}
+
+TEST(XmlModel, UnknownAttributeSuggestsTheClosestAttribute) {
+    EXPECT_EQ(errorsOf("<Body name=\"b\" mas=\"1\"/>"),
+              "m.xml:2: error: Body 'b': unknown attribute 'mas'; did you mean 'mass'?\n"
+              "m.xml:2: error: Body 'b': missing required attribute 'mass'");
+}
+
+TEST(XmlModel, MissingRequiredAttributes) {
+    EXPECT_EQ(errorsOf("<Body mass=\"1\"/>"),
+              "m.xml:2: error: Body: missing required attribute 'name'");
+    EXPECT_EQ(errorsOf("<Body name=\"b\"/>"),
+              "m.xml:2: error: Body 'b': missing required attribute 'mass'");
+}
+
+TEST(XmlModel, NonNumericAndNonFiniteNumbers) {
+    EXPECT_EQ(errorsOf("<Body name=\"b\" mass=\"heavy\"/>"),
+              "m.xml:2: error: Body 'b': mass 'heavy' is not a number");
+    EXPECT_EQ(errorsOf("<Body name=\"b\" mass=\"1\" center_of_mass=\"0 nan 0\"/>"),
+              "m.xml:2: error: Body 'b': center_of_mass 'nan' is not a finite number");
+}
+
+TEST(XmlModel, ValuesOutOfBounds) {
+    EXPECT_EQ(errorsOf("<Body name=\"b\" mass=\"-0.1\"/>"),
+              "m.xml:2: error: Body 'b': mass must be >= 0 kg (got -0.1)");
+    EXPECT_EQ(errorsOf("<Body name=\"b\" mass=\"1\" inertia=\"1 1 -1 0 0 0\"/>\n"
+                       "<WeldJoint name=\"w\" parent=\"ground\" child=\"b\"/>")
+                  .rfind("m.xml:2: error: Body 'b': inertia must be positive definite", 0),
+              0u);
+    EXPECT_EQ(errorsOf(std::string(kBody) +
+                       "\n<PinJoint name=\"j\" parent=\"ground\" child=\"b\" axis=\"0 0 0\"/>"),
+              "m.xml:3: error: PinJoint 'j': axis must be a non-zero direction (got a zero-length "
+              "axis)");
+}
+
+TEST(XmlModel, DanglingReference) {
+    EXPECT_EQ(
+        errorsOf(std::string(kBody) + "\n<PinJoint name=\"j\" parent=\"grund\" child=\"b\"/>"),
+        "m.xml:3: error: PinJoint 'j': parent 'grund' names no Body; did you mean 'ground'?");
+}
+
+TEST(XmlModel, DuplicateNames) {
+    EXPECT_EQ(errorsOf(std::string(kBody) + "\n" + kBody),
+              "m.xml:3: error: Body 'b': duplicate name (first defined at m.xml:2)");
+}
+
+TEST(XmlModel, AngleInRadiansAndDegreesAtOnce) {
+    EXPECT_EQ(errorsOf(std::string(kBody) + "\n<PinJoint name=\"j\" parent=\"ground\" child=\"b\" "
+                                            "default_value=\"0.1\" default_value_deg=\"5\"/>"),
+              "m.xml:3: error: PinJoint 'j': 'default_value' is given twice (in rad and in deg)");
+}
+
+TEST(XmlModel, SeveralProblemsAreReportedTogether) {
+    const std::string message = errorsOf(
+        "<Body name=\"a\" mass=\"x\"/>\n<Body name=\"b\" mass=\"-1\"/>\n<Bdy name=\"c\"/>");
+    EXPECT_NE(message.find("m.xml:2:"), std::string::npos);
+    EXPECT_NE(message.find("m.xml:3:"), std::string::npos);
+    EXPECT_NE(message.find("m.xml:4:"), std::string::npos);
+}
+
+TEST(XmlModel, IncludesReadOtherFilesRelativeToTheIncludingFile) {
+    const fs::path dir = fs::temp_directory_path() / "handexo_xml_include";
+    writeFile(dir / "parts" / "body.xml", test::modelXml(kBody));
+    const fs::path top = writeFile(
+        dir / "top.xml", test::modelXml("<include file=\"parts/body.xml\"/>\n"
+                                        "<WeldJoint name=\"w\" parent=\"ground\" child=\"b\"/>"));
+    const auto r = test::coreRegistry();
+    const ModelSpec spec = readModelFile(top, r);
+    ASSERT_EQ(spec.size(), 2u);
+    EXPECT_EQ(spec.at(0).name, "b");
+    EXPECT_EQ(spec.at(0).where.file, (dir / "parts" / "body.xml").string());
+    EXPECT_EQ(spec.at(0).where.line, 2);
+    Model m(spec, r);
+    EXPECT_EQ(m.componentsOf<Body>().size(), 1u);
+}
+
+TEST(XmlModel, IncludeCycleAndMissingInclude) {
+    const fs::path dir = fs::temp_directory_path() / "handexo_xml_cycle";
+    writeFile(dir / "a.xml", test::modelXml("<include file=\"b.xml\"/>"));
+    writeFile(dir / "b.xml", test::modelXml("\n<include file=\"a.xml\"/>"));
+    const auto r = test::coreRegistry();
+    EXPECT_EQ(test::inputErrorOf([&] { readModelFile(dir / "a.xml", r); }),
+              (dir / "b.xml").string() + ":3: error: include: include cycle: '" +
+                  (dir / "a.xml").string() + "' is already being read");
+    writeFile(dir / "c.xml", test::modelXml("<include file=\"missing.xml\"/>"));
+    EXPECT_EQ(test::inputErrorOf([&] { readModelFile(dir / "c.xml", r); }),
+              (dir / "c.xml").string() + ":2: error: cannot open included file '" +
+                  (dir / "missing.xml").string() + "'");
+    EXPECT_EQ(test::inputErrorOf([&] { readModelFile(dir / "none.xml", r); }),
+              (dir / "none.xml").string() + ": error: cannot open model file '" +
+                  (dir / "none.xml").string() + "'");
+}
+
+TEST(XmlModel, WrittenFilesReadBackAndWriteAtomically) {
+    const auto r = test::coreRegistry();
+    const ModelSpec spec = readModelFile(std::string(HANDEXO_MODELS_DIR) + "/pendulum.xml", r);
+    const fs::path out = fs::temp_directory_path() / "handexo_written_pendulum.xml";
+    writeModelFile(spec, r, out);
+    const ModelSpec back = readModelFile(out, r);
+    ASSERT_EQ(back.size(), spec.size());
+    for (std::size_t i = 0; i < spec.size(); ++i) EXPECT_TRUE(sameSpec(r, spec.at(i), back.at(i)));
+}
