@@ -1,12 +1,14 @@
 // One passive 1.5 s hybrid ID/FD run of the paper's study (load sharing at every 1 ms frame, the
-// direct solver), split into integration, inverse dynamics, muscles + load sharing and recording.
+// direct solver), split into the stages of a frame (HybridStudy.h).
 //
-//   build/bench/handexo_bench_study --benchmark_repetitions=3
+//   build/bench/handexo_bench_study --benchmark_repetitions=10
 //   --benchmark_report_aggregates_only=true
 //
-// Counters (seconds per run): integration_s, inverse_dynamics_s, load_sharing_s, recording_s;
-// and the integrator's steps and realizations per run.
+// Counters (seconds per run): advance_s, inverse_dynamics_s, muscle_state_s, analyses_s (of which
+// load_sharing_s), record_s; and the integrator's steps and realizations per run.
 #include <benchmark/benchmark.h>
+
+#include <map>
 
 #include "handexo/base/XmlModel.h"
 #include "handexo/core/Model.h"
@@ -23,24 +25,17 @@ void runStudy(benchmark::State& state, const std::string& file) {
     Model model(readModelFile(std::string(HANDEXO_MODELS_DIR) + "/studies/" + file, registry),
                 registry);
     HybridStudy study(model);
-    double integration = 0, inverse = 0, sharing = 0, recording = 0, steps = 0, realizations = 0;
+    const char* stages[] = {"advance_s", "inverse_dynamics_s", "muscle_state_s", "analyses_s",
+                            "record_s",  "integrator_steps",   "realizations"};
+    std::map<std::string, double> sums;
     for (auto _ : state) {
         const StudyRun run = study.run(model.initialState());
         const auto& t = run.summary["timing"];
-        integration += t["integration_s"].get<double>();
-        inverse += t["inverse_dynamics_s"].get<double>();
-        sharing += t["muscles_and_load_sharing_s"].get<double>();
-        recording += t["recording_s"].get<double>();
-        steps += t["integrator_steps"].get<double>();
-        realizations += t["realizations"].get<double>();
+        for (const char* stage : stages) sums[stage] += t[stage].get<double>();
+        sums["load_sharing_s"] += t["analyses"]["load_sharing_s"].get<double>();
     }
     const double n = double(state.iterations());
-    state.counters["integration_s"] = integration / n;
-    state.counters["inverse_dynamics_s"] = inverse / n;
-    state.counters["load_sharing_s"] = sharing / n;
-    state.counters["recording_s"] = recording / n;
-    state.counters["steps"] = steps / n;
-    state.counters["realizations"] = realizations / n;
+    for (const auto& [name, sum] : sums) state.counters[name] = sum / n;
 }
 
 void PassiveRun(benchmark::State& state) {

@@ -156,6 +156,23 @@ bool Attribute::parse(Record& record, const std::string& text, bool inDegrees,
     return m_read(record, x, text, why);
 }
 
+int Attribute::width() const {
+    switch (m_type) {
+        case ValueType::Real:
+        case ValueType::Angle:
+        case ValueType::Integer:
+            return 1;
+        case ValueType::Vector3:
+        case ValueType::Angles3:
+        case ValueType::Direction:
+            return 3;
+        case ValueType::Inertia:
+            return 6;
+        default:
+            return 0;
+    }
+}
+
 std::string Attribute::format(const Record& record) const {
     return m_write(record);
 }

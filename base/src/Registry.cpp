@@ -6,6 +6,11 @@ namespace handexo {
 
 void Registry::add(ComponentType type) {
     const std::string tag = type.tag;
+    if (!type.outputs) type.outputs = std::make_shared<const OutputTable>();
+    for (const auto& a : type.attributes->attributes())
+        if (a.isInState() && a.width() == 0)
+            throw std::logic_error("component type '" + tag + "': attribute '" + a.name() +
+                                   "' is not numeric and cannot live in the State");
     if (!m_types.emplace(tag, std::move(type)).second)
         throw std::logic_error("component type '" + tag + "' registered twice");
 }

@@ -59,6 +59,17 @@ std::vector<double> AdmittanceLaw::initialStates(const RingKinematics& k, const 
     return {x[0], x[1], x[2], 0, 0, 0};
 }
 
+std::vector<LawState> AdmittanceLaw::states() const {
+    std::vector<LawState> s;
+    for (const char* axis : {"x", "y", "z"})
+        s.push_back({std::string("point_") + axis, "m",
+                     std::string("virtual point's position, ground ") + axis});
+    for (const char* axis : {"x", "y", "z"})
+        s.push_back({std::string("point_speed_") + axis, "m/s",
+                     std::string("virtual point's velocity, ground ") + axis});
+    return s;
+}
+
 void AdmittanceLaw::calcStateDerivatives(const ControlInputs& in, const double* p, const double* x,
                                          double* xDot) const {
     const double m = p[0], c = p[1];

@@ -1,11 +1,13 @@
 #include "handexo/controllers/Controller.h"
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include "ControllerImpl.h"
 #include "handexo/core/Model.h"
 #include "handexo/core/PinJoint.h"
 #include "handexo/devices/Motor.h"
+#include "handexo/devices/RingBushing.h"
 
 namespace handexo {
 
@@ -15,14 +17,34 @@ void Controller::validate(Diagnostics& diagnostics) const {
         error(diagnostics, "a sensor delay needs a sampled loop (sample_rate > 0)");
 }
 
+namespace {
+// the coordinate of the pin that carries the load cell's ring body ("" when there is none)
+std::string ringGearOf(const LoadCell& cell, const ConnectContext& context) {
+    const auto* bushing = dynamic_cast<const RingBushing*>(context.find(cell.spec().bushing));
+    if (!bushing) return "";
+    for (const Component* c : context.components()) {
+        const auto bodies = c->providedBodies();
+        if (dynamic_cast<const PinJoint*>(c) &&
+            std::find(bodies.begin(), bodies.end(), bushing->spec().ring_body) != bodies.end())
+            return c->providedCoordinates().front();
+    }
+    return "";
+}
+}  // namespace
+
 void Controller::connect(ConnectContext& context) {
     m_motor = context.require<Motor>(*this, "motor", fields().motor, "Motor");
     m_cell = context.require<LoadCell>(*this, "load_cell", fields().load_cell, "LoadCell");
-    const Component* joint = context.findJointOfCoordinate(fields().ring_gear);
+    if (!m_cell) return;
+    m_ringGear = fields().ring_gear.empty() ? ringGearOf(*m_cell, context) : fields().ring_gear;
+    const Component* joint = context.findJointOfCoordinate(m_ringGear);
     m_ringJoint = dynamic_cast<const PinJoint*>(joint) ? joint->name() : "";
     if (m_ringJoint.empty())
         error(context.diagnostics(),
-              "ring_gear '" + fields().ring_gear + "' is not the coordinate of a PinJoint");
+              fields().ring_gear.empty()
+                  ? "no PinJoint carries the ring of load cell '" + m_cell->name() +
+                        "'; name the ring part's gear coordinate with ring_gear"
+                  : "ring_gear '" + fields().ring_gear + "' is not the coordinate of a PinJoint");
 }
 
 std::vector<std::string> Controller::requiredComponents() const {
@@ -36,9 +58,13 @@ const ControllerImpl& implOf(const SystemBuilder& built, const std::string& name
 }  // namespace
 
 void Controller::addToSystem(SystemBuilder& builder) const {
-    auto* impl =
-        new ControllerImpl(builder.forces(), *this, m_cell->bind(builder),
-                           builder.independentCoordinate(m_motor->spec().coordinate, name()));
+    // the law's parameters: the State-held attributes of the same names
+    std::vector<StateParameter> parameters;
+    for (const auto& p : law().parameterNames())
+        parameters.push_back(builder.stateParameter(name(), p));
+    auto* impl = new ControllerImpl(
+        builder.forces(), *this, m_cell->bind(builder),
+        builder.independentCoordinate(m_motor->spec().coordinate, name()), std::move(parameters));
     SimTK::Force::Custom force(builder.forces(), impl);  // Simbody owns impl
     builder.addForce(name(), force.getForceIndex(), impl);
     Motor::attachCommand(builder, fields().motor, impl);
@@ -50,7 +76,7 @@ void Controller::initState(const Model& model, SimTK::State& state) const {
     const SystemBuilder& built = model.built();
     model.system().realize(state, SimTK::Stage::Position);
     // the ring centre's circle about the ring gear's axis, in ground
-    const CoordinateInfo& gear = built.coordinate(fields().ring_gear);
+    const CoordinateInfo& gear = built.coordinate(m_ringGear);
     SimTK::Transform X_GF;  // the gear's axis frame: it turns about its z
     if (gear.isFollower()) {
         X_GF = built.frame(gear.followerBody).calcAxisFrame(built.matter(), state);
@@ -68,45 +94,12 @@ void Controller::initState(const Model& model, SimTK::State& state) const {
     implOf(built, name()).initialize(state, k);
 }
 
-void Controller::setParameters(const Model& model, SimTK::State& state,
-                               const std::vector<double>& values) const {
-    const auto names = law().parameterNames();
-    if (values.size() != names.size())
-        throw std::invalid_argument(typeName() + " '" + name() +
-                                    "': " + std::to_string(names.size()) + " parameters, given " +
-                                    std::to_string(values.size()));
-    const Handle handle = bind(model);
-    for (std::size_t i = 0; i < names.size(); ++i) handle.setParameter(state, names[i], values[i]);
-}
-
 Controller::Handle Controller::bind(const Model& model) const {
     return Handle(&implOf(model.built(), name()));
 }
 
 ControllerReport Controller::Handle::calcReport(const SimTK::State& state) const {
     return m_impl->calcReport(state);
-}
-
-namespace {
-int parameterIndex(const Controller& c, const std::string& name) {
-    const auto names = c.law().parameterNames();
-    for (std::size_t i = 0; i < names.size(); ++i)
-        if (names[i] == name) return int(i);
-    std::string known;
-    for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-    throw InputError(
-        c.location(), c.typeName(), c.name(),
-        "has no parameter '" + name + "' (parameters: " + (known.empty() ? "none" : known) + ")");
-}
-}  // namespace
-
-void Controller::Handle::setParameter(SimTK::State& state, const std::string& name,
-                                      double value) const {
-    m_impl->updParameters(state)[parameterIndex(m_impl->controller(), name)] = value;
-}
-
-double Controller::Handle::getParameter(const SimTK::State& state, const std::string& name) const {
-    return m_impl->getParameters(state)[parameterIndex(m_impl->controller(), name)];
 }
 
 void Controller::describe(const Model& model, const SimTK::State& state,
@@ -116,9 +109,25 @@ void Controller::describe(const Model& model, const SimTK::State& state,
     out["sample_rate"] = fields().sample_rate;
     out["torque"] = r.torque;
     out["desired_angle"] = r.desiredAngle;
-    const auto names = law().parameterNames();
-    const auto values = parameters();
-    for (std::size_t i = 0; i < names.size(); ++i) out["parameters"][names[i]] = values[i];
+    for (const auto& p : law().parameterNames())
+        out["parameters"][p] = model.getStateParameter(state, name(), p).front();
+}
+
+std::shared_ptr<const OutputTable> Controller::outputsFor(const ControlLaw& law) {
+    using H = Handle;
+    using S = SimTK::State;
+    auto t = std::make_shared<OutputTable>();
+    t->add<Controller>("desired_angle", "rad", OutputStage::Velocity,
+                       "theta_d, the motor angle the law asks for",
+                       [](const H& h, const S& s) { return h.calcReport(s).desiredAngle; });
+    t->add<Controller>("torque", "N*m", OutputStage::Velocity,
+                       "the law's torque command, before the motor's limit",
+                       [](const H& h, const S& s) { return h.calcReport(s).torque; });
+    const std::vector<LawState> states = law.states();
+    for (std::size_t i = 0; i < states.size(); ++i)
+        t->add<Controller>(states[i].name, states[i].unit, OutputStage::Velocity, states[i].doc,
+                           [i](const H& h, const S& s) { return h.calcReport(s).states[i]; });
+    return t;
 }
 
 }  // namespace handexo

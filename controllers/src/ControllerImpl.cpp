@@ -30,7 +30,7 @@ RingKinematics unpack(const Vector& v) {
     k.ratio = v[9];
     return k;
 }
-// the first element, or nullptr for an empty vector (a law without parameters or states)
+// the first element, or nullptr for an empty vector (a law without states)
 const double* dataOf(const Vector& v) {
     return v.size() ? &v[0] : nullptr;
 }
@@ -38,13 +38,25 @@ const double* dataOf(const Vector& v) {
 
 ControllerImpl::ControllerImpl(const SimTK::GeneralForceSubsystem& forces,
                                const Controller& controller, LoadCell::Handle cell,
-                               const CoordinateInfo& motor)
+                               const CoordinateInfo& motor, std::vector<StateParameter> parameters)
     : m_forces(forces),
       m_controller(controller),
       m_cell(cell),
       m_matter(forces.getMultibodySystem().getMatterSubsystem()),
       m_motorBody(motor.body),
-      m_motorQ(motor.qInMobilizer) {}
+      m_motorQ(motor.qInMobilizer),
+      m_parameters(std::move(parameters)),
+      m_stateCount(int(controller.law().states().size())) {
+    if (m_parameters.size() > std::size_t(ControlLaw::kMaxParameters))
+        throw std::logic_error(controller.typeName() + ": a law may have at most " +
+                               std::to_string(ControlLaw::kMaxParameters) + " parameters");
+}
+
+ControllerImpl::Parameters ControllerImpl::getParameters(const State& state) const {
+    Parameters p{};
+    for (std::size_t i = 0; i < m_parameters.size(); ++i) p[i] = m_parameters[i].getReal(state);
+    return p;
+}
 
 int ControllerImpl::delaySamples() const {
     const ControllerFields& f = m_controller.fields();
@@ -52,13 +64,8 @@ int ControllerImpl::delaySamples() const {
 }
 
 void ControllerImpl::realizeTopology(State& state) const {
-    const ControlLaw& law = m_controller.law();
-    const std::vector<double> p = m_controller.parameters();
-    Vector parameters(int(p.size()));
-    for (int i = 0; i < parameters.size(); ++i) parameters[i] = p[i];
-    m_parameterIndex = allocateDiscrete(m_forces, state, Stage::Instance, parameters);
     m_kinematicsIndex = allocateDiscrete(m_forces, state, Stage::Instance, pack({}));
-    const int n = law.stateCount();
+    const int n = m_stateCount;
     if (m_controller.isSampled()) {
         m_sampledStateIndex = allocateDiscrete(m_forces, state, Stage::Dynamics, Vector(n, 0.0));
         m_heldIndex = allocateDiscrete(m_forces, state, Stage::Dynamics, SimTK::Vec2(0));
@@ -70,8 +77,7 @@ void ControllerImpl::realizeTopology(State& state) const {
 }
 
 const double* ControllerImpl::states(const State& state) const {
-    const int n = m_controller.law().stateCount();
-    if (n == 0) return nullptr;
+    if (m_stateCount == 0) return nullptr;
     if (m_controller.isSampled())
         return dataOf(getDiscrete<Vector>(m_forces, state, m_sampledStateIndex));
     return &m_forces.getZ(state)[m_zIndex];
@@ -100,17 +106,17 @@ ControlOutputs ControllerImpl::calcContinuousOutputs(const State& state) const {
         law.readsForce() ? toSimTK(m_cell.calcReadingWithoutNoise(state)) : SimTK::Vec3(0);
     const ControlInputs in = calcInputs(state, reading);
     const RingKinematics kin = unpack(getDiscrete<Vector>(m_forces, state, m_kinematicsIndex));
-    return law.calcOutputs(in, kin, dataOf(getParameters(state)), states(state));
+    return law.calcOutputs(in, kin, getParameters(state).data(), states(state));
 }
 
 void ControllerImpl::realizeAcceleration(const State& state) const {
     const ControlLaw& law = m_controller.law();
-    if (m_controller.isSampled() || law.stateCount() == 0) return;
+    if (m_controller.isSampled() || m_stateCount == 0) return;
     // continuous mode: the law's states are integrated with the system (the reading has its
     // bias but no noise: noise is defined per sample)
     const ControlInputs in = calcInputs(state, toSimTK(m_cell.calcReadingWithoutNoise(state)));
     Vector& zDot = m_forces.updZDot(state);
-    law.calcStateDerivatives(in, dataOf(getParameters(state)), states(state), &zDot[m_zIndex]);
+    law.calcStateDerivatives(in, getParameters(state).data(), states(state), &zDot[m_zIndex]);
 }
 
 void ControllerImpl::initialize(State& state, const RingKinematics& kinematics) const {
@@ -120,14 +126,14 @@ void ControllerImpl::initialize(State& state, const RingKinematics& kinematics) 
     const ControlLaw& law = m_controller.law();
     const SimTK::Vec3 reading = toSimTK(m_cell.calcReading(state, 0));
     const ControlInputs in = calcInputs(state, reading);
-    const std::vector<double> x = law.initialStates(kinematics, in, dataOf(getParameters(state)));
+    const std::vector<double> x = law.initialStates(kinematics, in, getParameters(state).data());
     if (m_controller.isSampled()) {
         Vector& s = updDiscrete<Vector>(m_forces, state, m_sampledStateIndex);
         for (int i = 0; i < s.size(); ++i) s[i] = x[i];
         Vector& buffer = updDiscrete<Vector>(m_forces, state, m_bufferIndex);
         for (int i = 0; i < buffer.size(); ++i) buffer[i] = reading[i % 3];
         const ControlOutputs out =
-            law.calcOutputs(in, kinematics, dataOf(getParameters(state)), dataOf(s));
+            law.calcOutputs(in, kinematics, getParameters(state).data(), dataOf(s));
         updDiscrete<SimTK::Vec2>(m_forces, state, m_heldIndex) =
             SimTK::Vec2(out.torque, out.desiredAngle);
     } else if (!x.empty()) {
@@ -146,19 +152,18 @@ void ControllerImpl::sample(State& state) const {
     for (int i = 0; i < 3; ++i) buffer[buffer.size() - 3 + i] = reading[i];
     const ControlInputs in = calcInputs(state, SimTK::Vec3(buffer[0], buffer[1], buffer[2]));
     const RingKinematics kin = unpack(getDiscrete<Vector>(m_forces, state, m_kinematicsIndex));
-    const Vector p = getParameters(state);
+    const Parameters p = getParameters(state);
     Vector& x = updDiscrete<Vector>(m_forces, state, m_sampledStateIndex);
-    if (x.size() > 0) law.step(in, dataOf(p), period, &x[0]);
-    const ControlOutputs out = law.calcOutputs(in, kin, dataOf(p), dataOf(x));
+    if (x.size() > 0) law.step(in, p.data(), period, &x[0]);
+    const ControlOutputs out = law.calcOutputs(in, kin, p.data(), dataOf(x));
     updDiscrete<SimTK::Vec2>(m_forces, state, m_heldIndex) =
         SimTK::Vec2(out.torque, out.desiredAngle);
 }
 
 ControllerReport ControllerImpl::calcReport(const State& state) const {
-    const ControlLaw& law = m_controller.law();
     const double* x = states(state);
     ControllerReport report;
-    report.states.assign(x, x + law.stateCount());
+    report.states.assign(x, x + m_stateCount);
     if (m_controller.isSampled()) {
         const SimTK::Vec2& held = getDiscrete<SimTK::Vec2>(m_forces, state, m_heldIndex);
         report.torque = held[0];
@@ -169,14 +174,6 @@ ControllerReport ControllerImpl::calcReport(const State& state) const {
     report.torque = out.torque;
     report.desiredAngle = out.desiredAngle;
     return report;
-}
-
-const Vector& ControllerImpl::getParameters(const State& state) const {
-    return getDiscrete<Vector>(m_forces, state, m_parameterIndex);
-}
-
-Vector& ControllerImpl::updParameters(State& state) const {
-    return updDiscrete<Vector>(m_forces, state, m_parameterIndex);
 }
 
 SimTK::Real ControllerSampler::getNextEventTime(const SimTK::State& state,

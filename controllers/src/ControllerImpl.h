@@ -3,6 +3,7 @@
 // the motor's command, and in sampled mode updates itself from a periodic event.
 
 #include "handexo/controllers/Controller.h"
+#include "handexo/core/StateParameter.h"
 #include "handexo/core/StateVariables.h"
 #include "handexo/core/SystemBuilder.h"
 #include "handexo/devices/LoadCell.h"
@@ -12,8 +13,10 @@ namespace handexo {
 
 class ControllerImpl : public SimTK::Force::Custom::Implementation, public MotorCommand {
 public:
+    /// `parameters`: the law's, in law().parameterNames() order, as the State holds them.
     ControllerImpl(const SimTK::GeneralForceSubsystem& forces, const Controller& controller,
-                   LoadCell::Handle cell, const CoordinateInfo& motor);
+                   LoadCell::Handle cell, const CoordinateInfo& motor,
+                   std::vector<StateParameter> parameters);
 
     // Force::Custom: applies nothing itself (the Motor applies the command)
     void calcForce(const SimTK::State&, SimTK::Vector_<SimTK::SpatialVec>&,
@@ -33,11 +36,12 @@ public:
     ControllerReport calcReport(const SimTK::State& state) const;
     /// The continuous loop's command at `state`.
     ControlOutputs calcContinuousOutputs(const SimTK::State& state) const;
-    const SimTK::Vector& getParameters(const SimTK::State& state) const;
-    SimTK::Vector& updParameters(SimTK::State& state) const;
     const Controller& controller() const { return m_controller; }
 
 private:
+    // the law's parameters as the State holds them
+    using Parameters = std::array<double, ControlLaw::kMaxParameters>;
+    Parameters getParameters(const SimTK::State& state) const;
     ControlInputs calcInputs(const SimTK::State& state, const SimTK::Vec3& forceInSensor) const;
     const double* states(const SimTK::State& state) const;
     int delaySamples() const;
@@ -48,8 +52,10 @@ private:
     const SimTK::SimbodyMatterSubsystem& m_matter;
     SimTK::MobilizedBodyIndex m_motorBody;
     int m_motorQ;
+    std::vector<StateParameter> m_parameters;
+    int m_stateCount;  // the law's
     // topology resources, allocated once in realizeTopology (Simbody's own pattern)
-    mutable SimTK::DiscreteVariableIndex m_parameterIndex, m_kinematicsIndex;
+    mutable SimTK::DiscreteVariableIndex m_kinematicsIndex;
     mutable SimTK::DiscreteVariableIndex m_sampledStateIndex, m_heldIndex, m_bufferIndex;
     mutable SimTK::ZIndex m_zIndex;
 };

@@ -16,9 +16,17 @@ std::shared_ptr<const AttributeTable> pdAttributes() {
     using S = PDControllerSpec;
     auto t = AttributeTable::forRecord<S>();
     detail::addControllerAttributes<S>(*t);
-    t->real("kp", &S::kp).unit("N*m/rad").bounds(Bounds::nonNegative()).doc("proportional gain");
-    t->real("kd", &S::kd).unit("N*m*s/rad").bounds(Bounds::nonNegative()).doc("derivative gain");
-    t->angle("target_angle", &S::target_angle).doc("desired motor angle theta_d");
+    t->real("kp", &S::kp)
+        .unit("N*m/rad")
+        .bounds(Bounds::nonNegative())
+        .inState()
+        .doc("proportional gain");
+    t->real("kd", &S::kd)
+        .unit("N*m*s/rad")
+        .bounds(Bounds::nonNegative())
+        .inState()
+        .doc("derivative gain");
+    t->angle("target_angle", &S::target_angle).inState().doc("desired motor angle theta_d");
     return t;
 }
 
@@ -26,25 +34,39 @@ std::shared_ptr<const AttributeTable> admittanceAttributes() {
     using S = AdmittanceControllerSpec;
     auto t = AttributeTable::forRecord<S>();
     detail::addControllerAttributes<S>(*t);
-    t->real("m", &S::m).unit("kg").bounds(Bounds::positive()).doc("virtual end-effector mass");
+    t->real("m", &S::m)
+        .unit("kg")
+        .bounds(Bounds::positive())
+        .inState()
+        .doc("virtual end-effector mass");
     t->real("c", &S::c)
         .unit("N*s/m")
         .bounds(Bounds::nonNegative())
+        .inState()
         .doc("virtual end-effector damping");
-    t->real("kp", &S::kp).unit("N*m/rad").bounds(Bounds::nonNegative()).doc("proportional gain");
-    t->real("kd", &S::kd).unit("N*m*s/rad").bounds(Bounds::nonNegative()).doc("derivative gain");
+    t->real("kp", &S::kp)
+        .unit("N*m/rad")
+        .bounds(Bounds::nonNegative())
+        .inState()
+        .doc("proportional gain");
+    t->real("kd", &S::kd)
+        .unit("N*m*s/rad")
+        .bounds(Bounds::nonNegative())
+        .inState()
+        .doc("derivative gain");
     return t;
 }
 
 }  // namespace
 
 void registerControllerTypes(Registry& r) {
-    r.add<PassiveControllerSpec, PassiveController>("zero motor torque (passive mode)",
-                                                    passiveAttributes());
+    r.add<PassiveControllerSpec, PassiveController>(
+        "zero motor torque (passive mode)", passiveAttributes(), PassiveController::outputs());
     r.add<PDControllerSpec, PDController>("PD law towards a given motor angle (eq. 1)",
-                                          pdAttributes());
+                                          pdAttributes(), PDController::outputs());
     r.add<AdmittanceControllerSpec, AdmittanceController>(
-        "virtual mass driven by the ring force, IK, then eq. 1", admittanceAttributes());
+        "virtual mass driven by the ring force, IK, then eq. 1", admittanceAttributes(),
+        AdmittanceController::outputs());
 }
 
 }  // namespace handexo

@@ -2,6 +2,8 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "handexo/core/Model.h"
+#include "handexo/core/StateVariables.h"
 #include "handexo/core/SystemBuilder.h"
 
 namespace handexo {
@@ -19,6 +21,31 @@ std::shared_ptr<const AttributeTable> Body::attributes() {
     t->inertia("inertia", &BodySpec::inertia)
         .doc("inertia about the centre of mass in the body frame: Ixx Iyy Izz Ixy Ixz Iyz");
     return t;
+}
+
+std::shared_ptr<const OutputTable> Body::outputs() {
+    auto t = std::make_shared<OutputTable>();
+    t->add<Body>("position", "m", OutputStage::Position, "the body frame's origin, in ground",
+                 [](const Handle& h, const SimTK::State& s) { return h.calcPosition(s); });
+    t->add<Body>("orientation", "", OutputStage::Position,
+                 "the body frame's orientation in ground, a unit quaternion (w, x, y, z)",
+                 [](const Handle& h, const SimTK::State& s) { return h.calcOrientation(s); });
+    return t;
+}
+
+Body::Handle Body::bind(const Model& model) const {
+    return Handle(model.matter(), model.built().frame(name()));
+}
+
+Vec3 Body::Handle::calcPosition(const SimTK::State& state) const {
+    return fromSimTK(m_frame->calcPose(*m_matter, state).p());
+}
+
+Quaternion Body::Handle::calcOrientation(const SimTK::State& state) const {
+    const SimTK::Quaternion q =
+        m_frame->calcPose(*m_matter, state).R().convertRotationToQuaternion();
+    const double sign = q[0] < 0 ? -1 : 1;  // q and -q are the same rotation
+    return {sign * q[0], sign * q[1], sign * q[2], sign * q[3]};
 }
 
 std::string inertiaProblem(const Inertia6& I) {

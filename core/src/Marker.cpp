@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "handexo/core/Model.h"
+#include "handexo/core/StateVariables.h"
 #include "handexo/core/SystemBuilder.h"
 
 namespace handexo {
@@ -15,6 +16,17 @@ std::shared_ptr<const AttributeTable> Marker::attributes() {
         .doc("body the point is fixed on");
     t->vec3("location", &MarkerSpec::location).unit("m").doc("point in the body frame");
     return t;
+}
+
+std::shared_ptr<const OutputTable> Marker::outputs() {
+    auto t = std::make_shared<OutputTable>();
+    t->add<Marker>("position", "m", OutputStage::Position, "the point, in ground",
+                   [](const Handle& h, const SimTK::State& s) { return h.calcLocation(s); });
+    return t;
+}
+
+Vec3 Marker::Handle::calcLocation(const SimTK::State& state) const {
+    return fromSimTK(m_model->built().calcStationLocation(state, m_name));
 }
 
 void Marker::connect(ConnectContext& context) {

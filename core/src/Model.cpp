@@ -1,5 +1,6 @@
 #include "handexo/core/Model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -139,10 +140,15 @@ Model::Model(ModelSpec spec, const Registry& registry) : m_impl(std::make_unique
     }
     diagnostics.throwIfErrors();
 
-    // add to system, then the initial state
+    // the State-held attributes, then the system, then the initial state
+    for (const auto& c : m.components)
+        for (const auto& a : registry.get(c->typeName()).attributes->attributes())
+            if (a.isInState())
+                m.builder.addStateParameter(c->name(), a.name(), a.numbers(c->baseSpec()));
     for (const auto& c : m.components) c->prepare(m.builder);
     addInBodyOrder(m.components, m.builder, diagnostics);
     diagnostics.throwIfErrors();
+    m.builder.finish();
     SimTK::MultibodySystem& system = m.builder.system();
     system.realizeTopology();
     m.initial = system.getDefaultState();
@@ -185,6 +191,58 @@ const SystemBuilder& Model::built() const {
 }
 const SimTK::State& Model::initialState() const {
     return m_impl->initial;
+}
+
+namespace {
+const Component& componentNamed(const Model& model, const std::string& name) {
+    if (const Component* c = model.findComponent(name)) return *c;
+    const std::string guess = closestName(name, model.spec().names());
+    throw std::out_of_range("the model has no component '" + name + "'" +
+                            (guess.empty() ? "" : "; did you mean '" + guess + "'?"));
+}
+}  // namespace
+
+std::vector<std::string> Model::stateParameterNames(const std::string& component) const {
+    std::vector<std::string> names;
+    const Component& c = componentNamed(*this, component);
+    for (const auto& a : registry().get(c.typeName()).attributes->attributes())
+        if (a.isInState()) names.push_back(a.name());
+    return names;
+}
+
+static StateParameter findParameter(const Model& model, const std::string& component,
+                                    const std::string& attribute) {
+    const std::vector<std::string> names = model.stateParameterNames(component);
+    if (std::find(names.begin(), names.end(), attribute) == names.end()) {
+        std::string known;
+        for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+        throw std::out_of_range("'" + component + "' keeps no attribute '" + attribute +
+                                "' in the State (State-held: " + (known.empty() ? "none" : known) +
+                                ")");
+    }
+    return model.built().stateParameter(component, attribute);
+}
+
+std::vector<double> Model::getStateParameter(const SimTK::State& state,
+                                             const std::string& component,
+                                             const std::string& attribute) const {
+    return findParameter(*this, component, attribute).getNumbers(state);
+}
+
+void Model::setStateParameter(SimTK::State& state, const std::string& component,
+                              const std::string& attribute,
+                              const std::vector<double>& value) const {
+    findParameter(*this, component, attribute).setNumbers(state, value);
+}
+
+void Model::applyStateParameters(const ComponentSpec& spec, SimTK::State& state) const {
+    const Component& c = componentNamed(*this, spec.name);
+    if (spec.typeName() != c.typeName())
+        throw std::invalid_argument(c.typeName() + " '" + c.name() + "': given a " +
+                                    spec.typeName() + " spec");
+    for (const auto& a : registry().get(c.typeName()).attributes->attributes())
+        if (a.isInState())
+            built().stateParameter(c.name(), a.name()).setNumbers(state, a.numbers(spec));
 }
 
 }  // namespace handexo

@@ -17,6 +17,10 @@ std::shared_ptr<const AttributeTable> PinJoint::attributes() {
     return t;
 }
 
+std::shared_ptr<const OutputTable> PinJoint::outputs() {
+    return jointOutputs<PinJoint>();
+}
+
 namespace detail {
 void checkRange(const Component& c, Diagnostics& d, const std::string& prefix, double lo, double hi,
                 double value) {

@@ -2,13 +2,37 @@
 
 #include <stdexcept>
 
+#include "ParameterStore.h"
 #include "handexo/core/Body.h"
 
 namespace handexo {
 
-SystemBuilder::SystemBuilder() : m_matter(m_system), m_forces(m_system) {
+SystemBuilder::SystemBuilder()
+    : m_matter(m_system),
+      m_forces(m_system),
+      m_parameters(std::make_unique<ParameterStore>(m_forces)),
+      m_parameterView(m_parameters.get()) {
     m_bodies[Body::kGround] = SimTK::GroundIndex;
     m_frames.emplace(Body::kGround, BodyFrame::mobilized(SimTK::GroundIndex));
+}
+
+SystemBuilder::~SystemBuilder() = default;
+
+void SystemBuilder::addStateParameter(const std::string& owner, const std::string& attribute,
+                                      std::vector<double> initial) {
+    if (!m_parameters) throw std::logic_error("addStateParameter after SystemBuilder::finish");
+    m_parameters->add(owner, attribute, std::move(initial));
+}
+
+StateParameter SystemBuilder::stateParameter(const std::string& owner,
+                                             const std::string& attribute) const {
+    return m_parameterView->find(owner, attribute);
+}
+
+void SystemBuilder::finish() {
+    if (!m_parameters) throw std::logic_error("SystemBuilder::finish called twice");
+    // last of the force elements, so that adding it moves no other element's index
+    SimTK::Force::Custom(m_forces, m_parameters.release());  // Simbody owns it now
 }
 
 void SystemBuilder::addBody(const std::string& name, SimTK::MobilizedBodyIndex index) {
@@ -112,6 +136,18 @@ double SystemBuilder::getCoordinateValue(const SimTK::State& state, const std::s
     const CoordinateInfo& c = coordinate(name);
     if (c.isFollower()) return c.ratio * getCoordinateValue(state, c.follows) + 0.0;  // no -0
     return m_matter.getMobilizedBody(c.body).getOneQ(state, c.qInMobilizer);
+}
+
+CoordinateHandle SystemBuilder::coordinateHandle(const std::string& name) const {
+    const CoordinateInfo& c = coordinate(name);
+    const CoordinateInfo& root = c.isFollower() ? coordinate(c.follows) : c;
+    CoordinateHandle h;
+    h.m_matter = &m_matter;
+    h.m_body = root.body;
+    h.m_q = root.qInMobilizer;
+    h.m_follower = c.isFollower();
+    h.m_ratio = c.isFollower() ? c.ratio : 1.0;
+    return h;
 }
 
 double SystemBuilder::getCoordinateSpeed(const SimTK::State& state, const std::string& name) const {

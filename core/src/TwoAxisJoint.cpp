@@ -31,6 +31,10 @@ void TwoAxisJoint::validate(Diagnostics& diagnostics) const {
         error(diagnostics, "first_axis and second_axis are parallel");
 }
 
+std::shared_ptr<const OutputTable> TwoAxisJoint::outputs() {
+    return jointOutputs<TwoAxisJoint>();
+}
+
 std::string TwoAxisJoint::firstCoordinateName() const {
     return spec().first_coordinate.empty() ? name() + "_1" : spec().first_coordinate;
 }

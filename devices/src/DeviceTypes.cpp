@@ -12,10 +12,12 @@ void registerDeviceTypes(Registry& r) {
     r.add<GearTrainSpec, GearTrain>(
         "meshing gears: coordinate constraints, or one mobility that the driven gears follow",
         GearTrain::attributes());
-    r.add<MotorSpec, Motor>("servo torque with limit, damping and friction", Motor::attributes());
+    r.add<MotorSpec, Motor>("servo torque with limit, damping and friction", Motor::attributes(),
+                            Motor::outputs());
     r.add<RingBushingSpec, RingBushing>("tri-directional spring-damper between ring and finger",
-                                        RingBushing::attributes());
-    r.add<LoadCellSpec, LoadCell>("tri-axial force sensor on a ring", LoadCell::attributes());
+                                        RingBushing::attributes(), RingBushing::outputs());
+    r.add<LoadCellSpec, LoadCell>("tri-axial force sensor on a ring", LoadCell::attributes(),
+                                  LoadCell::outputs());
 }
 
 }  // namespace handexo

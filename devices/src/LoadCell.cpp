@@ -29,6 +29,27 @@ std::shared_ptr<const AttributeTable> LoadCell::attributes() {
     return t;
 }
 
+std::shared_ptr<const OutputTable> LoadCell::outputs() {
+    using H = Handle;
+    using S = SimTK::State;
+    auto t = std::make_shared<OutputTable>();
+    t->add<LoadCell>("force", "N", OutputStage::Velocity,
+                     "true force of the finger on the ring, sensor frame (no bias, no noise)",
+                     [](const H& h, const S& s) { return h.calcForce(s); });
+    t->add<LoadCell>("reading", "N", OutputStage::Velocity,
+                     "what the sensor reports: force + bias + the noise of the sample taken at "
+                     "round(t * sample_rate), sensor frame",
+                     [](const H& h, const S& s) { return h.calcReading(s, h.sampleAt(s)); });
+    t->add<LoadCell>("deflection", "m", OutputStage::Position,
+                     "the ring bushing's deflection, sensor frame",
+                     [](const H& h, const S& s) { return h.calcDeflection(s); });
+    return t;
+}
+
+long LoadCell::Handle::sampleAt(const SimTK::State& state) const {
+    return std::lround(state.getTime() * m_spec.sample_rate);
+}
+
 void LoadCell::connect(ConnectContext& context) {
     m_bushing = context.require<RingBushing>(*this, "bushing", spec().bushing, "RingBushing");
     for (double n : spec().noise)

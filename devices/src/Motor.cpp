@@ -27,20 +27,15 @@ using SimTK::Vector_;
 class MotorImpl : public Force::Custom::Implementation {
 public:
     MotorImpl(const GeneralForceSubsystem& forces, const CoordinateInfo& coordinate,
-              const MotorSpec& spec)
-        : m_forces(forces),
-          m_body(coordinate.body),
+              const MotorSpec& spec, StateParameter damping, StateParameter friction)
+        : m_body(coordinate.body),
           m_q(coordinate.qInMobilizer),
           m_matter(forces.getMultibodySystem().getMatterSubsystem()),
-          m_spec(spec) {}
+          m_spec(spec),
+          m_damping(damping),
+          m_friction(friction) {}
 
     void attach(const MotorCommand* command) { m_command = command; }
-
-    void realizeTopology(State& state) const override {
-        m_dampingIndex = allocateDiscrete(m_forces, state, Stage::Instance, m_spec.damping);
-        m_frictionIndex =
-            allocateDiscrete(m_forces, state, Stage::Instance, m_spec.coulomb_friction);
-    }
 
     MotorTorques calcTorques(const State& state) const {
         const MobilizedBody& gear = m_matter.getMobilizedBody(m_body);
@@ -49,9 +44,9 @@ public:
         t.speed = gear.getOneU(state, m_q);
         t.commanded = m_command ? m_command->calcCommandedTorque(state) : 0.0;
         t.applied = SimTK::clamp(-m_spec.torque_limit, t.commanded, m_spec.torque_limit);
-        t.damping = -getDiscrete<double>(m_forces, state, m_dampingIndex) * t.speed;
-        t.friction = -getDiscrete<double>(m_forces, state, m_frictionIndex) *
-                     std::tanh(t.speed / m_spec.friction_transition_speed);
+        t.damping = -m_damping.getReal(state) * t.speed;
+        t.friction =
+            -m_friction.getReal(state) * std::tanh(t.speed / m_spec.friction_transition_speed);
         t.total = t.applied + t.damping + t.friction;
         return t;
     }
@@ -64,27 +59,13 @@ public:
     Real calcPotentialEnergy(const State&) const override { return 0; }
     bool dependsOnlyOnPositions() const override { return false; }
 
-    void setDamping(State& state, double b) const {
-        updDiscrete<double>(m_forces, state, m_dampingIndex) = b;
-    }
-    double getDamping(const State& state) const {
-        return getDiscrete<double>(m_forces, state, m_dampingIndex);
-    }
-    double getFriction(const State& state) const {
-        return getDiscrete<double>(m_forces, state, m_frictionIndex);
-    }
-    void setFriction(State& state, double f) const {
-        updDiscrete<double>(m_forces, state, m_frictionIndex) = f;
-    }
-
 private:
-    const GeneralForceSubsystem& m_forces;
     MobilizedBodyIndex m_body;
     int m_q;
     const SimbodyMatterSubsystem& m_matter;
     MotorSpec m_spec;
+    StateParameter m_damping, m_friction;  // b and tau_c, read from the State
     const MotorCommand* m_command = nullptr;
-    mutable DiscreteVariableIndex m_dampingIndex, m_frictionIndex;
 };
 
 std::shared_ptr<const AttributeTable> Motor::attributes() {
@@ -97,15 +78,40 @@ std::shared_ptr<const AttributeTable> Motor::attributes() {
     t->real("damping", &MotorSpec::damping)
         .unit("N*m*s/rad")
         .bounds(Bounds::nonNegative())
+        .inState()
         .doc("viscous damping felt when back-driven");
     t->real("coulomb_friction", &MotorSpec::coulomb_friction)
         .unit("N*m")
         .bounds(Bounds::nonNegative())
+        .inState()
         .doc("smooth Coulomb friction torque");
     t->real("friction_transition_speed", &MotorSpec::friction_transition_speed)
         .unit("rad/s")
         .bounds(Bounds::positive())
         .doc("speed over which the friction reaches 76% of its value");
+    return t;
+}
+
+std::shared_ptr<const OutputTable> Motor::outputs() {
+    using H = Handle;
+    using S = SimTK::State;
+    auto t = std::make_shared<OutputTable>();
+    const auto position = OutputStage::Position, velocity = OutputStage::Velocity;
+    t->add<Motor>("angle", "rad", position, "the motor gear's angle",
+                  [](const H& h, const S& s) { return h.calcTorques(s).angle; });
+    t->add<Motor>("speed", "rad/s", velocity, "the motor gear's angular speed",
+                  [](const H& h, const S& s) { return h.calcTorques(s).speed; });
+    t->add<Motor>("command", "N*m", velocity, "commanded torque u, before the limit",
+                  [](const H& h, const S& s) { return h.calcTorques(s).commanded; });
+    t->add<Motor>("torque", "N*m", velocity, "active torque the motor applies, sat(u)",
+                  [](const H& h, const S& s) { return h.calcTorques(s).applied; });
+    t->add<Motor>("damping_torque", "N*m", velocity, "viscous damping torque -b w",
+                  [](const H& h, const S& s) { return h.calcTorques(s).damping; });
+    t->add<Motor>("friction_torque", "N*m", velocity, "Coulomb friction torque",
+                  [](const H& h, const S& s) { return h.calcTorques(s).friction; });
+    t->add<Motor>("total_torque", "N*m", velocity,
+                  "everything the motor exerts on its gear: active, damping and friction",
+                  [](const H& h, const S& s) { return h.calcTorques(s).total; });
     return t;
 }
 
@@ -118,8 +124,10 @@ void Motor::connect(ConnectContext& context) {
 }
 
 void Motor::addToSystem(SystemBuilder& builder) const {
-    auto* impl = new MotorImpl(builder.forces(),
-                               builder.independentCoordinate(spec().coordinate, name()), spec());
+    auto* impl =
+        new MotorImpl(builder.forces(), builder.independentCoordinate(spec().coordinate, name()),
+                      spec(), builder.stateParameter(name(), "damping"),
+                      builder.stateParameter(name(), "coulomb_friction"));
     Force::Custom force(builder.forces(), impl);  // Simbody owns impl
     builder.addForce(name(), force.getForceIndex(), impl);
 }
@@ -142,18 +150,6 @@ Motor::Handle Motor::bind(const SystemBuilder& built) const {
 MotorTorques Motor::Handle::calcTorques(const State& state) const {
     return m_impl->calcTorques(state);
 }
-void Motor::Handle::setDamping(State& state, double b) const {
-    m_impl->setDamping(state, b);
-}
-void Motor::Handle::setCoulombFriction(State& state, double f) const {
-    m_impl->setFriction(state, f);
-}
-double Motor::Handle::getDamping(const State& state) const {
-    return m_impl->getDamping(state);
-}
-double Motor::Handle::getCoulombFriction(const State& state) const {
-    return m_impl->getFriction(state);
-}
 
 void Motor::describe(const Model& model, const State& state, nlohmann::json& out) const {
     const MotorTorques t = bind(model).calcTorques(state);
@@ -162,18 +158,6 @@ void Motor::describe(const Model& model, const State& state, nlohmann::json& out
     out["damping"] = spec().damping;
     out["coulomb_friction"] = spec().coulomb_friction;
     out["torque"] = t.total;
-}
-
-std::vector<std::string> Motor::stateAttributes() const {
-    return {"damping", "coulomb_friction"};
-}
-
-void Motor::applyStateAttributes(const Model& model, const ComponentSpec& spec,
-                                 SimTK::State& state) const {
-    const MotorSpec& edited = specAs<MotorSpec>(*this, spec);
-    const Handle motor = bind(model);
-    motor.setDamping(state, edited.damping);
-    motor.setCoulombFriction(state, edited.coulomb_friction);
 }
 
 }  // namespace handexo

@@ -29,8 +29,46 @@ std::shared_ptr<const AttributeTable> RingBushing::attributes() {
         .doc(
             "body the spring axes turn with: the ring (a rigid ring) or the finger (the finger "
             "slides along itself inside a padded ring)");
-    t->vec3("stiffness", &S::stiffness).unit("N/m").doc("kx ky kz along the ring frame's axes");
-    t->vec3("damping", &S::damping).unit("N*s/m").doc("cx cy cz along the ring frame's axes");
+    t->vec3("stiffness", &S::stiffness)
+        .unit("N/m")
+        .inState()
+        .doc("kx ky kz along the ring frame's axes");
+    t->vec3("damping", &S::damping)
+        .unit("N*s/m")
+        .inState()
+        .doc("cx cy cz along the ring frame's axes");
+    return t;
+}
+
+std::shared_ptr<const OutputTable> RingBushing::outputs() {
+    using H = Handle;
+    using S = SimTK::State;
+    auto t = std::make_shared<OutputTable>();
+    const auto position = OutputStage::Position, velocity = OutputStage::Velocity;
+    t->add<RingBushing>("deflection", "m", position,
+                        "d: the finger station relative to the ring centre, in the ring frame F",
+                        [](const H& h, const S& s) { return h.calcOutputs(s).deflection; });
+    t->add<RingBushing>("deflection_rate", "m/s", velocity, "d's rate of change seen from F",
+                        [](const H& h, const S& s) { return h.calcOutputs(s).deflectionRate; });
+    t->add<RingBushing>("force", "N", velocity, "force of the finger on the ring, in F (eq. 2)",
+                        [](const H& h, const S& s) { return h.calcOutputs(s).forceInRing; });
+    t->add<RingBushing>("force_ground", "N", velocity, "force of the finger on the ring, in ground",
+                        [](const H& h, const S& s) { return h.calcOutputs(s).forceInGround; });
+    t->add<RingBushing>("potential_energy", "J", position, "spring energy 1/2 d^T K d",
+                        [](const H& h, const S& s) { return h.calcOutputs(s).potentialEnergy; });
+    t->add<RingBushing>("power", "W", velocity, "power the dampers dissipate, ddot^T C ddot",
+                        [](const H& h, const S& s) { return h.calcOutputs(s).power; });
+    t->add<RingBushing>("dissipated_energy", "J", velocity,
+                        "energy the dampers dissipated since the start of the run",
+                        [](const H& h, const S& s) { return h.calcOutputs(s).dissipatedEnergy; });
+    t->add<RingBushing>("power_on_ring", "W", velocity,
+                        "power of the bushing's force on the ring's body",
+                        [](const H& h, const S& s) { return h.calcOutputs(s).powerOnRing; });
+    t->add<RingBushing>("power_on_finger", "W", velocity,
+                        "power of the bushing's force on the finger (> 0: the ring drives it)",
+                        [](const H& h, const S& s) { return h.calcOutputs(s).powerOnFinger; });
+    t->add<RingBushing>("ring_centre", "m", position, "the ring frame's origin, in ground",
+                        [](const H& h, const S& s) { return h.ringCentreInGround(s); });
     return t;
 }
 
@@ -48,9 +86,10 @@ void RingBushing::connect(ConnectContext& context) {
 void RingBushing::addToSystem(SystemBuilder& builder) const {
     const auto& s = spec();
     const SimTK::Transform X_RF(bodyFixedXYZ(s.ring_orientation), toSimTK(s.ring_location));
-    auto* impl = new RingBushingImpl(builder.forces(), builder.frame(s.ring_body), X_RF,
-                                     builder.frame(s.finger_body), toSimTK(s.stiffness),
-                                     toSimTK(s.damping), s.axes_on == "finger");
+    auto* impl = new RingBushingImpl(
+        builder.forces(), builder.frame(s.ring_body), X_RF, builder.frame(s.finger_body),
+        builder.stateParameter(name(), "stiffness"), builder.stateParameter(name(), "damping"),
+        s.axes_on == "finger");
     SimTK::Force::Custom force(builder.forces(), impl);  // Simbody owns impl
     builder.addForce(name(), force.getForceIndex(), impl);
 }
@@ -89,14 +128,6 @@ RingBushingOutputs RingBushing::Handle::calcOutputs(const SimTK::State& state) c
     return m_impl->calcOutputs(state);
 }
 
-void RingBushing::Handle::setStiffness(SimTK::State& state, const Vec3& k) const {
-    m_impl->setStiffness(state, toSimTK(k));
-}
-
-void RingBushing::Handle::setDamping(SimTK::State& state, const Vec3& c) const {
-    m_impl->setDamping(state, toSimTK(c));
-}
-
 void RingBushing::describe(const Model& model, const SimTK::State& state,
                            nlohmann::json& out) const {
     const RingBushingImpl& impl = implOf(model, name());
@@ -107,18 +138,6 @@ void RingBushing::describe(const Model& model, const SimTK::State& state,
     out["finger_station"] = {station[0], station[1], station[2]};
     out["deflection"] = o.deflection;
     out["force_in_ring"] = o.forceInRing;
-}
-
-std::vector<std::string> RingBushing::stateAttributes() const {
-    return {"stiffness", "damping"};
-}
-
-void RingBushing::applyStateAttributes(const Model& model, const ComponentSpec& spec,
-                                       SimTK::State& state) const {
-    const RingBushingSpec& edited = specAs<RingBushingSpec>(*this, spec);
-    const Handle ring = bind(model);
-    ring.setStiffness(state, edited.stiffness);
-    ring.setDamping(state, edited.damping);
 }
 
 }  // namespace handexo

@@ -14,20 +14,18 @@ using SimTK::Vector_;
 
 RingBushingImpl::RingBushingImpl(const GeneralForceSubsystem& forces, const BodyFrame& ring,
                                  const Transform& X_RF, const BodyFrame& finger,
-                                 const SimTK::Vec3& stiffness, const SimTK::Vec3& damping,
+                                 StateParameter stiffness, StateParameter damping,
                                  bool frameOnFinger)
     : m_forces(forces),
       m_ring(ring),
       m_finger(finger),
       m_matter(forces.getMultibodySystem().getMatterSubsystem()),
       m_X_RF(X_RF),
-      m_defaultStiffness(stiffness),
-      m_defaultDamping(damping),
+      m_stiffness(stiffness),
+      m_damping(damping),
       m_frameOnFinger(frameOnFinger) {}
 
 void RingBushingImpl::realizeTopology(State& state) const {
-    m_stiffnessIndex = allocateDiscrete(m_forces, state, Stage::Instance, m_defaultStiffness);
-    m_dampingIndex = allocateDiscrete(m_forces, state, Stage::Instance, m_defaultDamping);
     m_stationIndex = allocateDiscrete(m_forces, state, Stage::Instance, SimTK::Vec3(0));
     m_fingerFrameIndex = allocateDiscrete(m_forces, state, Stage::Instance, SimTK::Quaternion());
     m_energyIndex = m_forces.allocateZ(state, Vector(1, 0.0));
@@ -40,8 +38,8 @@ const RingBushingImpl::Evaluated& RingBushingImpl::evaluate(const State& state) 
         SimTK::Value<Evaluated>::updDowncast(m_forces.updCacheEntry(state, m_evaluatedIndex)).upd();
     if (!m_forces.isCacheValueRealized(state, m_evaluatedIndex)) {
         cached.k = calcKinematics(state);
-        const SimTK::Vec3& K = getDiscrete<SimTK::Vec3>(m_forces, state, m_stiffnessIndex);
-        const SimTK::Vec3& C = getDiscrete<SimTK::Vec3>(m_forces, state, m_dampingIndex);
+        const SimTK::Vec3& K = m_stiffness.getVec3(state);
+        const SimTK::Vec3& C = m_damping.getVec3(state);
         // eq. 2, force of the finger on the ring
         cached.f_F = K.elementwiseMultiply(cached.k.d) + C.elementwiseMultiply(cached.k.dDot);
         m_forces.markCacheValueRealized(state, m_evaluatedIndex);
@@ -90,13 +88,13 @@ void RingBushingImpl::calcForce(const State& state, Vector_<SpatialVec>& bodyFor
 
 Real RingBushingImpl::calcPotentialEnergy(const State& state) const {
     const Evaluated& e = evaluate(state);
-    const SimTK::Vec3& K = getDiscrete<SimTK::Vec3>(m_forces, state, m_stiffnessIndex);
+    const SimTK::Vec3& K = m_stiffness.getVec3(state);
     return 0.5 * ~e.k.d * K.elementwiseMultiply(e.k.d);
 }
 
 void RingBushingImpl::realizeAcceleration(const State& state) const {
     const Evaluated& e = evaluate(state);
-    const SimTK::Vec3& C = getDiscrete<SimTK::Vec3>(m_forces, state, m_dampingIndex);
+    const SimTK::Vec3& C = m_damping.getVec3(state);
     m_forces.updZDot(state)[m_energyIndex] = ~e.k.dDot * C.elementwiseMultiply(e.k.dDot);
 }
 
@@ -115,8 +113,8 @@ void RingBushingImpl::placeFingerStation(State& state) const {
 
 RingBushingOutputs RingBushingImpl::calcOutputs(const State& state) const {
     const Evaluated& e = evaluate(state);
-    const SimTK::Vec3& K = getDiscrete<SimTK::Vec3>(m_forces, state, m_stiffnessIndex);
-    const SimTK::Vec3& C = getDiscrete<SimTK::Vec3>(m_forces, state, m_dampingIndex);
+    const SimTK::Vec3& K = m_stiffness.getVec3(state);
+    const SimTK::Vec3& C = m_damping.getVec3(state);
     RingBushingOutputs out;
     out.deflection = fromSimTK(e.k.d);
     out.deflectionRate = fromSimTK(e.k.dDot);
@@ -124,16 +122,11 @@ RingBushingOutputs RingBushingImpl::calcOutputs(const State& state) const {
     out.forceInGround = fromSimTK(e.k.X_GF.R() * e.f_F);
     out.potentialEnergy = 0.5 * ~e.k.d * K.elementwiseMultiply(e.k.d);
     out.power = ~e.k.dDot * C.elementwiseMultiply(e.k.dDot);
+    const SimTK::Vec3 f_G = e.k.X_GF.R() * e.f_F;
+    out.powerOnRing = ~f_G * e.k.ring.stationVelocity(e.k.onRing);
+    out.powerOnFinger = -(~f_G * e.k.finger.stationVelocity(e.k.onFinger));
     out.dissipatedEnergy = m_forces.getZ(state)[m_energyIndex];
     return out;
-}
-
-void RingBushingImpl::setStiffness(State& state, const SimTK::Vec3& k) const {
-    updDiscrete<SimTK::Vec3>(m_forces, state, m_stiffnessIndex) = k;
-}
-
-void RingBushingImpl::setDamping(State& state, const SimTK::Vec3& c) const {
-    updDiscrete<SimTK::Vec3>(m_forces, state, m_dampingIndex) = c;
 }
 
 SimTK::Vec3 RingBushingImpl::getFingerStation(const State& state) const {

@@ -2,6 +2,7 @@
 // The Simbody force element behind RingBushing (see RingBushing.h for the theory).
 
 #include "handexo/core/BodyFrame.h"
+#include "handexo/core/StateParameter.h"
 #include "handexo/core/StateVariables.h"
 #include "handexo/devices/RingBushing.h"
 
@@ -10,9 +11,10 @@ namespace handexo {
 class RingBushingImpl : public SimTK::Force::Custom::Implementation {
 public:
     /// The ring body may be a geared follower (BodyFrame.h); so may the finger's.
+    /// `stiffness` and `damping` are the State-held kx ky kz and cx cy cz.
     RingBushingImpl(const SimTK::GeneralForceSubsystem& forces, const BodyFrame& ring,
-                    const SimTK::Transform& X_RF, const BodyFrame& finger,
-                    const SimTK::Vec3& stiffness, const SimTK::Vec3& damping, bool frameOnFinger);
+                    const SimTK::Transform& X_RF, const BodyFrame& finger, StateParameter stiffness,
+                    StateParameter damping, bool frameOnFinger);
 
     void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                    SimTK::Vector_<SimTK::Vec3>& particleForces,
@@ -25,8 +27,6 @@ public:
     /// Position), so the bushing is undeflected there.
     void placeFingerStation(SimTK::State& state) const;
     RingBushingOutputs calcOutputs(const SimTK::State& state) const;
-    void setStiffness(SimTK::State& state, const SimTK::Vec3& k) const;
-    void setDamping(SimTK::State& state, const SimTK::Vec3& c) const;
     SimTK::Vec3 getFingerStation(const SimTK::State& state) const;
     /// X_GF, the ring frame in ground (state realized to Position).
     SimTK::Transform calcRingFrame(const SimTK::State& state) const;
@@ -56,11 +56,10 @@ private:
     BodyFrame m_ring, m_finger;
     const SimTK::SimbodyMatterSubsystem& m_matter;
     SimTK::Transform m_X_RF;
-    SimTK::Vec3 m_defaultStiffness, m_defaultDamping;
+    StateParameter m_stiffness, m_damping;
     bool m_frameOnFinger;
     // topology resources, allocated once in realizeTopology (Simbody's own pattern)
-    mutable SimTK::DiscreteVariableIndex m_stiffnessIndex, m_dampingIndex, m_stationIndex,
-        m_fingerFrameIndex;
+    mutable SimTK::DiscreteVariableIndex m_stationIndex, m_fingerFrameIndex;
     mutable SimTK::CacheEntryIndex m_evaluatedIndex;
     mutable SimTK::ZIndex m_energyIndex;
 };

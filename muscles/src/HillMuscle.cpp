@@ -137,6 +137,65 @@ void HillMuscle::addToSystem(SystemBuilder& builder) const {
     builder.addForce(name(), force.getForceIndex(), impl);
 }
 
+HillMuscle::Handle HillMuscle::bind(const Model& model) const {
+    return Handle(*this, bindPath(model), bindTension(model));
+}
+
+PathGeometry HillMuscle::Handle::calcGeometry(const SimTK::State& state) const {
+    PathGeometry g;
+    m_path.calcGeometry(state, g, true);
+    return g;
+}
+
+std::shared_ptr<const OutputTable> HillMuscle::outputs() {
+    using H = Handle;
+    using S = SimTK::State;
+    auto t = std::make_shared<OutputTable>();
+    const auto position = OutputStage::Position, velocity = OutputStage::Velocity;
+    t->add<HillMuscle>("length", "m", position, "musculotendon path length L_MT",
+                       [](const H& h, const S& s) { return h.path().calcLength(s); });
+    t->add<HillMuscle>("lengthening_speed", "m/s", velocity, "dL_MT/dt, lengthening positive",
+                       [](const H& h, const S& s) { return h.path().calcLengtheningSpeed(s); });
+    t->addFamily<HillMuscle>(
+        "moment_arm_<coordinate>", "m", position,
+        "moment arm -dL/dq about a spanned coordinate (> 0: tension turns it the positive way)",
+        [](const HillMuscle& m, const Model& model) {
+            return m.bindPath(model).getCoordinateNames();
+        },
+        [](const H& h, int k, const S& s) {
+            PathGeometry g;
+            h.path().calcGeometry(s, g, false);
+            return g.momentArms[k];
+        });
+    t->add<HillMuscle>("max_active_force", "N", velocity,
+                       "maximum attainable force F0 fL fV cos(alpha), rigid tendon (eq. 3 f_max)",
+                       [](const H& h, const S& s) {
+                           const PathGeometry g = h.calcGeometry(s);
+                           return h.muscle().calcMaxActiveForce(g.length, g.lengtheningSpeed);
+                       });
+    t->add<HillMuscle>("passive_force", "N", velocity, "passive fibre force along the tendon",
+                       [](const H& h, const S& s) {
+                           const PathGeometry g = h.calcGeometry(s);
+                           return h.muscle().calcPassiveForce(
+                               h.muscle().calcFiberState(g.length, g.lengtheningSpeed));
+                       });
+    t->add<HillMuscle>("tension", "N", OutputStage::Time,
+                       "the tension the muscle applies to the system now (set by a study)",
+                       [](const H& h, const S& s) { return h.tension().get(s); });
+    t->add<HillMuscle>(
+        "fiber_length", "m", velocity, "fibre length l_M (the muscle's tendon mode, relaxed)",
+        [](const H& h, const S& s) {
+            const PathGeometry g = h.calcGeometry(s);
+            return h.muscle().calcFiberState(g.length, g.lengtheningSpeed).fiberLength;
+        });
+    t->add<HillMuscle>(
+        "normalized_fiber_length", "", velocity, "l_M / l_opt", [](const H& h, const S& s) {
+            const PathGeometry g = h.calcGeometry(s);
+            return h.muscle().calcFiberState(g.length, g.lengtheningSpeed).normalizedFiberLength;
+        });
+    return t;
+}
+
 MusclePath HillMuscle::bindPath(const Model& model) const {
     return MusclePath::bind(model.built(), spec().path_points);
 }

@@ -8,7 +8,7 @@ namespace handexo {
 void registerMuscleTypes(Registry& r) {
     r.add<HillMuscleSpec, HillMuscle>(
         "Hill-type muscle (Thelen 2003) on a via-point path; applies a State-held tension",
-        HillMuscle::attributes());
+        HillMuscle::attributes(), HillMuscle::outputs());
 }
 
 }  // namespace handexo

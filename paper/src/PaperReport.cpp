@@ -71,9 +71,9 @@ std::vector<PaperCase> readPaperCases(const SweepPlan& plan, const std::string& 
         PaperCase c;
         c.id = sc.id;
         c.summary = o.summary;
-        const auto& parameters = o.summary.at("parameters");
-        c.mode =
-            parameters.value("controller", "") == "PassiveController" ? "passive" : "admittance";
+        // the paper's study files call their controller "controller"
+        const auto& parameters = o.summary.at("parameters").at("controller");
+        c.mode = parameters.value("type", "") == "PassiveController" ? "passive" : "admittance";
         if (c.mode == "admittance")
             for (auto [name, slot] : {std::pair<const char*, double*>{"m", &c.m},
                                       {"c", &c.c},

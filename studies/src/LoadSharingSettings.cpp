@@ -2,6 +2,8 @@
 
 #include <sstream>
 
+#include "TensionFeedback.h"
+#include "handexo/studies/LoadSharingAnalysis.h"
 #include "handexo/studies/LoadSharingSolverFactory.h"
 
 namespace handexo {
@@ -29,12 +31,29 @@ std::shared_ptr<const AttributeTable> LoadSharingSettings::attributes() {
         .bounds({1, 1e9, true, true})
         .doc("iteration limit per frame");
     t->text("coordinates", &S::coordinates)
-        .doc("space-separated coordinates whose ID torques the muscles balance");
+        .doc(
+            "space-separated prescribed coordinates whose ID torques the muscles balance "
+            "(default: all of them)");
+    t->boolean("tension_feedback", &S::tension_feedback)
+        .doc(
+            "muscles spanning a forward-dynamics coordinate apply their solved force, ramped "
+            "over the next frame");
     return t;
 }
 
+std::vector<std::unique_ptr<FrameAnalysis>> LoadSharingSettings::makeAnalyses(
+    const ComponentSpec& settings) const {
+    const auto& s = dynamic_cast<const LoadSharingSettingsSpec&>(settings);
+    std::vector<std::unique_ptr<FrameAnalysis>> a;
+    auto sharing = std::make_unique<LoadSharingAnalysis>(name(), s);
+    const LoadSharingAnalysis& solved = *sharing;
+    a.push_back(std::move(sharing));
+    if (s.tension_feedback)
+        a.push_back(std::make_unique<TensionFeedback>(name() + "_feedback", solved));
+    return a;
+}
+
 void LoadSharingSettings::validate(Diagnostics& diagnostics) const {
-    if (spec().coordinateList().empty()) error(diagnostics, "coordinates names no coordinate");
     if (spec().solver == "direct" && spec().p != 2)
         error(diagnostics, "solver=\"direct\" needs p = 2 (use auto or ipopt)");
 }

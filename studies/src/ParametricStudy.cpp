@@ -67,7 +67,8 @@ struct ParametricStudy::Impl {
         }
         const ComponentType& type = registry.get(component->typeName());
         const std::string attribute = withoutDegrees(s.attribute);
-        if (!type.attributes->find(attribute)) {
+        const Attribute* declared = type.attributes->find(attribute);
+        if (!declared) {
             const std::string guess = closestName(attribute, type.attributes->names());
             throw InputError(where, "Sweep", plan.name,
                              "parameter '" + s.parameter() + "': " + component->typeName() +
@@ -75,11 +76,10 @@ struct ParametricStudy::Impl {
                                  (guess.empty() ? "" : "; did you mean '" + guess + "'?"));
         }
         const std::unique_ptr<Component> probe = type.build(*component);
-        const auto state = probe->stateAttributes();
         Target t = Target::Rebuild;
         if (probe->kind() == ComponentKind::Setting)
             t = Target::Settings;
-        else if (std::find(state.begin(), state.end(), attribute) != state.end())
+        else if (declared->isInState())
             t = Target::State;
         targets[key] = t;
         return t;
@@ -130,8 +130,7 @@ struct ParametricStudy::Impl {
         for (const auto& s : c.settings)
             if (targets.at({c.study, s.parameter()}) == Target::State &&
                 applied.insert(s.component).second)
-                model->findComponent(s.component)
-                    ->applyStateAttributes(*model, *edited.find(s.component), state);
+                model->applyStateParameters(*edited.find(s.component), state);
         const HybridStudy study(*model, edited);
         return study.run(state);
     }

@@ -9,7 +9,11 @@ std::shared_ptr<const AttributeTable> StudySettings::attributes() {
     t->real("report_interval", &S::report_interval)
         .unit("s")
         .bounds(Bounds::positive())
-        .doc("time between table rows (each with one load-sharing solve)");
+        .doc("the frame interval: one load-sharing solve and (by default) one table row each");
+    t->text("motion_coordinate", &S::motion_coordinate)
+        .doc(
+            "coordinate whose speed defines closing (>= 0) and opening, and which muscles are "
+            "flexors (default: the first PrescribedCoordinate's)");
     t->text("integrator", &S::integrator)
         .choices({"cpodes", "rk_merson", "rk3", "rk_feldberg", "semi_explicit_euler2"})
         .doc("Simbody integrator (cpodes: implicit BDF, for the stiff ring springs)");

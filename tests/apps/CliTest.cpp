@@ -106,7 +106,7 @@ TEST(Cli, RunWritesTheTableTwiceAndTheSummary) {
     text << std::ifstream(out / "summary.json").rdbuf();
     const auto summary = nlohmann::json::parse(text.str());
     EXPECT_EQ(summary["frames"], 51);
-    EXPECT_EQ(summary["parameters"]["duration"], 0.05);
+    EXPECT_EQ(summary["parameters"]["study"]["duration"], 0.05);
 }
 
 TEST(Cli, RunRejectsBadSettingsWithTheirFileAndLine) {

@@ -87,12 +87,11 @@ TEST(PDController, ParametersAreStateValues) {
                                     "gear_ratio=\"1\" kp=\"0.04\" target_angle=\"0.5\"/>"),
                                 r),
                 r);
-    const auto pd = model.findComponentAs<Controller>("pd")->bind(model);
     SimTK::State s = model.initialState();
-    pd.setParameter(s, "kp", 0);
-    EXPECT_EQ(pd.getParameter(s, "kp"), 0);
+    model.setStateParameter(s, "pd", "kp", {0});
+    EXPECT_EQ(model.getStateParameter(s, "pd", "kp"), std::vector<double>{0});
     EXPECT_NEAR(runTo(model, s, 0.2), 0, 1e-12);  // no gain, nothing moves
-    EXPECT_THROW(pd.setParameter(s, "m", 1), InputError);
+    EXPECT_THROW(model.setStateParameter(s, "pd", "m", {1}), std::out_of_range);
 }
 
 TEST(AdmittanceController, WithTheRingForceOffNothingMoves) {
@@ -216,14 +215,17 @@ TEST(AdmittanceController, StateAttributesAreItsLawParameters) {
     setAttribute(r, *edited.upd("adm"), "m", "10");
     setAttribute(r, *edited.upd("adm"), "kp", "0.5");
     Model shared(spec, r);
-    const Controller& adm = *shared.findComponentAs<Controller>("adm");
-    EXPECT_EQ(adm.stateAttributes(), (std::vector<std::string>{"m", "c", "kp", "kd"}));
+    EXPECT_EQ(shared.stateParameterNames("adm"), (std::vector<std::string>{"m", "c", "kp", "kd"}));
     SimTK::State s = shared.initialState();
-    adm.applyStateAttributes(shared, *edited.find("adm"), s);
-    const auto handle = adm.bind(shared);
-    EXPECT_EQ(handle.getParameter(s, "m"), 10.0);
-    EXPECT_EQ(handle.getParameter(s, "c"), 0.01);
-    EXPECT_EQ(handle.getParameter(s, "kp"), 0.5);
-    EXPECT_EQ(handle.getParameter(shared.initialState(), "m"), 0.01);  // its own state only
-    EXPECT_THROW(adm.applyStateAttributes(shared, *edited.find("motor"), s), std::invalid_argument);
+    shared.applyStateParameters(*edited.find("adm"), s);
+    auto value = [&](const SimTK::State& state, const std::string& p) {
+        return shared.getStateParameter(state, "adm", p).front();
+    };
+    EXPECT_EQ(value(s, "m"), 10.0);
+    EXPECT_EQ(value(s, "c"), 0.01);
+    EXPECT_EQ(value(s, "kp"), 0.5);
+    EXPECT_EQ(value(shared.initialState(), "m"), 0.01);  // its own state only
+    auto wrong = edited.find("motor")->clone();
+    wrong->name = "adm";
+    EXPECT_THROW(shared.applyStateParameters(*wrong, s), std::invalid_argument);
 }

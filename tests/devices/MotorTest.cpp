@@ -89,7 +89,7 @@ TEST(Motor, DampingIsAStateParameter) {
     Model m(readModelString(gear("damping=\"0.1\""), r), r);
     const auto motor = m.findComponentAs<Motor>("motor")->bind(m);
     SimTK::State s = m.initialState();
-    motor.setDamping(s, 0.5);
+    m.setStateParameter(s, "motor", "damping", {0.5});
     s.updU()[0] = 2;
     m.system().realize(s, SimTK::Stage::Velocity);
     EXPECT_DOUBLE_EQ(motor.calcTorques(s).damping, -1.0);
@@ -116,7 +116,7 @@ TEST(Motor, StateAttributesActAsARebuiltModelWould) {
     Model shared(spec, r), rebuilt(edited, r);
     const Motor& motor = *shared.findComponentAs<Motor>("motor");
     SimTK::State a = shared.initialState(), b = rebuilt.initialState();
-    motor.applyStateAttributes(shared, *edited.find("motor"), a);
+    shared.applyStateParameters(*edited.find("motor"), a);
     a.updU()[0] = b.updU()[0] = 0.3;
     shared.system().realize(a, SimTK::Stage::Velocity);
     rebuilt.system().realize(b, SimTK::Stage::Velocity);
@@ -125,6 +125,10 @@ TEST(Motor, StateAttributesActAsARebuiltModelWould) {
     EXPECT_DOUBLE_EQ(ta.damping, tb.damping);
     EXPECT_DOUBLE_EQ(ta.friction, tb.friction);
     EXPECT_DOUBLE_EQ(ta.damping, -0.7 * 0.3);
-    EXPECT_THROW(motor.applyStateAttributes(shared, *edited.find("gear"), a),
-                 std::invalid_argument);
+    // a spec of another type under the motor's name is refused
+    auto wrong = edited.find("gear")->clone();
+    wrong->name = "motor";
+    EXPECT_THROW(shared.applyStateParameters(*wrong, a), std::invalid_argument);
+    EXPECT_EQ(shared.getStateParameter(a, "motor", "damping"), std::vector<double>{0.7});
+    EXPECT_THROW(shared.getStateParameter(a, "motor", "torque_limit"), std::out_of_range);
 }

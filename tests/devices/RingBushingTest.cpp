@@ -148,8 +148,8 @@ TEST(RingBushing, StiffnessAndDampingAreStateParameters) {
     const auto handle = m.findComponentAs<RingBushing>("bushing")->bind(m);
     SimTK::State s = m.initialState();
     s.updQ()[0] = 0.1;
-    handle.setStiffness(s, {1000, 20000, 20000});
-    handle.setDamping(s, {0, 0, 0});
+    m.setStateParameter(s, "bushing", "stiffness", {1000, 20000, 20000});
+    m.setStateParameter(s, "bushing", "damping", {0, 0, 0});
     m.system().realize(s, SimTK::Stage::Velocity);
     const auto doubled = handle.calcOutputs(s);
     SimTK::State t = m.initialState();
@@ -179,9 +179,10 @@ TEST(RingBushing, StateAttributesActAsARebuiltModelWould) {
     setAttribute(r, *edited.upd("bushing"), "damping", "1 20 30");
     Model shared(spec, r), rebuilt(edited, r);
     const RingBushing& bushing = *shared.findComponentAs<RingBushing>("bushing");
-    EXPECT_EQ(bushing.stateAttributes(), (std::vector<std::string>{"stiffness", "damping"}));
+    EXPECT_EQ(shared.stateParameterNames("bushing"),
+              (std::vector<std::string>{"stiffness", "damping"}));
     SimTK::State a = shared.initialState(), b = rebuilt.initialState();
-    bushing.applyStateAttributes(shared, *edited.find("bushing"), a);
+    shared.applyStateParameters(*edited.find("bushing"), a);
     for (SimTK::State* s : {&a, &b}) {
         s->updQ()[0] = 0.1;
         s->updU()[0] = 2.0;
@@ -194,6 +195,7 @@ TEST(RingBushing, StateAttributesActAsARebuiltModelWould) {
     for (int i = 0; i < 3; ++i) EXPECT_DOUBLE_EQ(fa[i], fb[i]);
     EXPECT_GT(std::abs(fa[0]) + std::abs(fa[1]), 0.0);
     // a spec of another type is refused
-    EXPECT_THROW(bushing.applyStateAttributes(shared, *edited.find("mcp"), a),
-                 std::invalid_argument);
+    auto wrong = edited.find("mcp")->clone();
+    wrong->name = "bushing";
+    EXPECT_THROW(shared.applyStateParameters(*wrong, a), std::invalid_argument);
 }

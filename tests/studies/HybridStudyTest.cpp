@@ -36,7 +36,14 @@ TEST(HybridStudy, WritesTheDocumentedColumns) {
                             "mean_activation_flexors", "mean_activation_extensors", "oscillating",
                             "oscillation_index", "load_sharing_failures", "wall_time_s"})
         EXPECT_TRUE(run.summary.contains(key)) << key;
-    EXPECT_EQ(run.summary["parameters"]["controller"], "PassiveController");
+    EXPECT_EQ(run.summary["parameters"]["controller"]["type"], "PassiveController");
+    EXPECT_EQ(run.summary["parameters"]["motor"]["damping"], 0.104);
+    EXPECT_EQ(run.summary["parameters"]["study"]["duration"], 0.3);
+    for (const char* stage : {"advance_s", "inverse_dynamics_s", "muscle_state_s", "analyses_s",
+                              "record_s", "integrator_steps", "realizations"})
+        EXPECT_TRUE(run.summary["timing"].contains(stage)) << stage;
+    for (const char* analysis : {"load_sharing_s", "load_sharing_feedback_s", "run_summary_s"})
+        EXPECT_TRUE(run.summary["timing"]["analyses"].contains(analysis)) << analysis;
 }
 
 TEST(HybridStudy, PrescribedCoordinateFollowsTheRaisedCosineExactly) {
@@ -88,8 +95,8 @@ TEST(HybridStudy, ReducedGearTrainRunsAsTheConstrainedOne) {
         tables.push_back(HybridStudy(model).run(model.initialState()).table);
     }
     ASSERT_EQ(tables[0].rowCount(), tables[1].rowCount());
-    for (const char* column : {"motor_angle", "motor_speed", "ring_force_z", "ring_force_x",
-                               "id_torque_mcp_flexion"}) {
+    for (const char* column :
+         {"motor_angle", "motor_speed", "ring_force_z", "ring_force_x", "id_torque_mcp_flexion"}) {
         const auto& a = tables[0].column(column);
         const auto& b = tables[1].column(column);
         double scale = 0, difference = 0;

@@ -1,8 +1,7 @@
-#include "handexo/studies/LoadSharingSettings.h"
-
 #include <gtest/gtest.h>
 
 #include "StudyTestUtil.h"
+#include "handexo/studies/LoadSharingSettings.h"
 
 using namespace handexo;
 
@@ -13,14 +12,12 @@ TEST(LoadSharingSettings, ReadsTheCoordinateList) {
               (std::vector<std::string>{"mcp_flexion", "pip_flexion", "dip_flexion"}));
 }
 
-TEST(LoadSharingSettings, DirectSolverNeedsPTwoAndCoordinates) {
+TEST(LoadSharingSettings, DirectSolverNeedsPTwo) {
     const auto r = test::allTypes();
-    const std::string xml = test::modelXml(
-        "<LoadSharing name=\"ls\" solver=\"direct\" p=\"3\" coordinates=\" \"/>");
+    const std::string xml = test::modelXml("<LoadSharing name=\"ls\" solver=\"direct\" p=\"3\"/>");
     const std::string message =
         test::inputErrorOf([&] { Model m(readModelString(xml, r, "s.xml"), r); });
-    EXPECT_NE(message.find("s.xml:2: error: LoadSharing 'ls': coordinates names no coordinate"),
+    EXPECT_NE(message.find("s.xml:2: error: LoadSharing 'ls': solver=\"direct\" needs p = 2"),
               std::string::npos)
         << message;
-    EXPECT_NE(message.find("solver=\"direct\" needs p = 2"), std::string::npos) << message;
 }

@@ -93,6 +93,14 @@ public:
         m_choices = std::move(c);
         return *this;
     }
+    /// The value lives in the State (a discrete variable, Instance stage; core/StateParameters.h)
+    /// rather than in the built system: one built model serves runs that differ in it, and a sweep
+    /// changes it without a rebuild. The component reads it from the State, never from its spec.
+    /// Numeric attributes only.
+    Attribute& inState() {
+        m_inState = true;
+        return *this;
+    }
 
     const std::string& name() const { return m_name; }
     ValueType type() const { return m_type; }
@@ -106,6 +114,9 @@ public:
     const std::string& docText() const { return m_doc; }
     const std::string& referenceKind() const { return m_refersTo; }
     const std::vector<std::string>& choiceList() const { return m_choices; }
+    bool isInState() const { return m_inState; }
+    /// Numbers in one value (1, 3 or 6); 0 for text, references and booleans.
+    int width() const;
 
     /// Parses `text` (in the attribute's own unit; degrees when `inDegrees`) into the record.
     /// Returns false and says why (what was expected) when the text is not a valid value.
@@ -127,6 +138,7 @@ private:
     std::string m_unit;
     Bounds m_bounds;
     bool m_required = false;
+    bool m_inState = false;
     std::string m_doc;
     std::string m_refersTo;
     std::vector<std::string> m_choices;

@@ -6,7 +6,9 @@
 /// parse (XML -> spec, driven by the type's AttributeTable) -> validate (values the table cannot
 /// check alone) -> connect (resolve the names it refers to) -> addToSystem (const: adds its
 /// Simbody elements to the system once) -> initState (sets what it owns in a fresh State).
-/// Everything that changes during a run lives in the SimTK::State, never in the component.
+/// Everything that changes during a run lives in the SimTK::State, never in the component; so do
+/// the attributes its table marks inState() (Attribute.h), which it reads from the State through
+/// SystemBuilder::stateParameter. What it offers at a State it declares as outputs (Output.h).
 
 #include <nlohmann/json_fwd.hpp>
 #include <stdexcept>
@@ -70,14 +72,6 @@ public:
     virtual void summarize(const Model& model, const SimTK::State& state,
                            nlohmann::json& summary) const {}
 
-    /// Attributes whose values this component keeps in the State (Instance stage), so that one
-    /// built system serves runs that differ in them (a parametric sweep). Default: none.
-    virtual std::vector<std::string> stateAttributes() const { return {}; }
-    /// Writes the stateAttributes() values of `spec` (a spec of this component's type, e.g. an
-    /// edited copy of its own) into `state`. Throws std::invalid_argument for another type.
-    virtual void applyStateAttributes(const Model& model, const ComponentSpec& spec,
-                                      SimTK::State& state) const {}
-
     /// Reports a problem attributed to this component at its file:line.
     void error(Diagnostics& diagnostics, const std::string& message) const;
 };
@@ -103,17 +97,6 @@ public:
     ComponentKind kind() const override { return ComponentKind::Setting; }
     void addToSystem(SystemBuilder&) const override {}
 };
-
-/// `spec` as spec type S, for `component`'s applyStateAttributes; std::invalid_argument naming
-/// the component when it is a spec of another type.
-template <class S>
-const S& specAs(const Component& component, const ComponentSpec& spec) {
-    const auto* s = dynamic_cast<const S*>(&spec);
-    if (!s)
-        throw std::invalid_argument(component.typeName() + " '" + component.name() + "': given a " +
-                                    spec.typeName() + " spec");
-    return *s;
-}
 
 /// What connect() may look up: the other components of the model, by name.
 class ConnectContext {

@@ -13,6 +13,7 @@
 #include "handexo/base/Attribute.h"
 #include "handexo/base/Component.h"
 #include "handexo/base/ComponentSpec.h"
+#include "handexo/base/Output.h"
 
 namespace handexo {
 
@@ -20,19 +21,23 @@ struct ComponentType {
     std::string tag;  ///< XML element name, equal to the spec's kTypeName
     std::string doc;  ///< one line: what the component models
     std::shared_ptr<const AttributeTable> attributes;
+    std::shared_ptr<const OutputTable> outputs;  ///< never null (empty for a type without any)
     std::function<std::unique_ptr<ComponentSpec>()> makeSpec;
     std::function<std::unique_ptr<Component>(const ComponentSpec&)> build;
 };
 
 class Registry {
 public:
-    /// Registers component type C built from spec S (S::kTypeName is the XML tag).
+    /// Registers component type C built from spec S (S::kTypeName is the XML tag), with its
+    /// attributes and outputs (none when null).
     template <class S, class C>
-    void add(std::string doc, std::shared_ptr<const AttributeTable> table) {
+    void add(std::string doc, std::shared_ptr<const AttributeTable> table,
+             std::shared_ptr<const OutputTable> outputs = nullptr) {
         ComponentType t;
         t.tag = S::kTypeName;
         t.doc = std::move(doc);
         t.attributes = std::move(table);
+        t.outputs = outputs ? std::move(outputs) : std::make_shared<const OutputTable>();
         t.makeSpec = [] { return std::make_unique<S>(); };
         t.build = [](const ComponentSpec& s) {
             return std::unique_ptr<Component>(new C(static_cast<const S&>(s)));

@@ -32,6 +32,13 @@ struct ControlInputs {
     std::array<double, 3> force{0, 0, 0};  ///< measured ring force (finger on ring), N, in ground
 };
 
+/// One internal state of a law (an output of its controller, by this name).
+struct LawState {
+    std::string name;  ///< e.g. "point_x"
+    std::string unit;  ///< SI
+    std::string doc;   ///< one line
+};
+
 /// What a law commands.
 struct ControlOutputs {
     double torque = 0;        ///< tau, N*m, before the motor's limit
@@ -40,14 +47,20 @@ struct ControlOutputs {
 
 class ControlLaw {
 public:
+    /// The most parameters a law may have.
+    static constexpr int kMaxParameters = 16;
+
     virtual ~ControlLaw() = default;
-    /// Names of the law's tunable parameters, in the order of the `p` arrays below.
+    /// Names of the law's tunable parameters, in the order of the `p` arrays below. Each names
+    /// a State-held attribute (Attribute::inState) of the controller that runs the law, from
+    /// which the controller reads it.
     virtual std::vector<std::string> parameterNames() const = 0;
     /// False for a law whose outputs do not depend on ControlInputs::force (it is then left zero
     /// and the load cell is not read).
     virtual bool readsForce() const { return true; }
-    /// Number of internal states (e.g. the admittance's virtual point position and velocity).
-    virtual int stateCount() const { return 0; }
+    /// The internal states, in the order of the `x` arrays below (e.g. the admittance's virtual
+    /// point position and velocity).
+    virtual std::vector<LawState> states() const { return {}; }
     /// Internal states at the start of a run.
     virtual std::vector<double> initialStates(const RingKinematics&, const ControlInputs&,
                                               const double* p) const {
@@ -75,10 +88,12 @@ public:
 };
 
 /// Paper eq. 1: tau = kp (theta_d - theta) - kd theta_dot, with theta_d given.
-/// Parameters: kp (N*m/rad), kd (N*m*s/rad), target (rad).
+/// Parameters: kp (N*m/rad), kd (N*m*s/rad), target_angle (rad).
 class PDLaw : public ControlLaw {
 public:
-    std::vector<std::string> parameterNames() const override { return {"kp", "kd", "target"}; }
+    std::vector<std::string> parameterNames() const override {
+        return {"kp", "kd", "target_angle"};
+    }
     bool readsForce() const override { return false; }
     ControlOutputs calcOutputs(const ControlInputs& in, const RingKinematics&, const double* p,
                                const double*) const override;
@@ -94,7 +109,8 @@ public:
 class AdmittanceLaw : public ControlLaw {
 public:
     std::vector<std::string> parameterNames() const override { return {"m", "c", "kp", "kd"}; }
-    int stateCount() const override { return 6; }
+    /// point_x, point_y, point_z (m), point_speed_x, _y, _z (m/s), in ground.
+    std::vector<LawState> states() const override;
     std::vector<double> initialStates(const RingKinematics& k, const ControlInputs& in,
                                       const double* p) const override;
     void calcStateDerivatives(const ControlInputs& in, const double* p, const double* x,

@@ -6,17 +6,23 @@
 /// states are discrete variables, updated by a periodic event; the hardware loop ran at 155 Hz),
 /// optionally on sensor readings `delay` seconds old. Sampled, the loop runs at t = 0, 1/rate,
 /// 2/rate, ... and a delay of d s acts on the reading taken round(d * rate) samples earlier (before
-/// the first samples: the reading at the assembly). The law's parameters are Instance-stage
-/// values of the State: a sweep can change them without rebuilding the system.
+/// the first samples: the reading at the assembly). The law's parameters are the controller's
+/// State-held attributes of the same names (Attribute::inState): a sweep can change them without
+/// rebuilding the system.
 ///
 /// The measured force is the load cell's reading (bias included; noise in sampled mode only)
 /// expressed in ground. Inverse kinematics uses the circle the ring centre moves on about the
-/// gear of the ring's exoskeleton part (`ring_gear`), which turns `gear_ratio` times the motor.
+/// gear of the ring's exoskeleton part (`ring_gear`, by default the coordinate of the joint that
+/// carries the load cell's ring), which turns `gear_ratio` times the motor.
+///
+/// Outputs: desired_angle (rad), torque (N m, commanded, before the motor's limit) and each of
+/// the law's internal states by name (LawState).
 
 #include <memory>
 #include <stdexcept>
 
 #include "handexo/base/Component.h"
+#include "handexo/base/Output.h"
 #include "handexo/controllers/ControlLaw.h"
 
 namespace SimTK {
@@ -31,12 +37,13 @@ class Motor;
 
 /// Fields every controller spec has.
 struct ControllerFields {
-    std::string motor = "motor";                 ///< the Motor it drives
-    std::string load_cell = "load_cell";         ///< the LoadCell it reads
-    std::string ring_gear = "index_gear_angle";  ///< coordinate of the ring part's gear
-    double gear_ratio = -1;                      ///< ring gear angle / motor angle
-    double sample_rate = 0;                      ///< Hz; 0 = continuous
-    double delay = 0;                            ///< s, sensor delay (sampled mode only)
+    std::string motor = "motor";          ///< the Motor it drives
+    std::string load_cell = "load_cell";  ///< the LoadCell it reads
+    /// coordinate of the ring part's gear ("": the one of the joint carrying the load cell's ring)
+    std::string ring_gear;
+    double gear_ratio = -1;  ///< ring gear angle / motor angle
+    double sample_rate = 0;  ///< Hz; 0 = continuous
+    double delay = 0;        ///< s, sensor delay (sampled mode only)
 };
 
 /// What a controller reports at a State.
@@ -59,20 +66,13 @@ public:
 
     virtual const ControllerFields& fields() const = 0;
     virtual const ControlLaw& law() const = 0;
-    /// The law's parameters from the spec, in law().parameterNames() order.
-    virtual std::vector<double> parameters() const = 0;
     bool isSampled() const { return fields().sample_rate > 0; }
-    /// Sets all of the law's parameters in `state`, in law().parameterNames() order.
-    void setParameters(const Model& model, SimTK::State& state,
-                       const std::vector<double>& values) const;
+    /// The coordinate of the ring part's gear (fields().ring_gear, or the one found in connect).
+    const std::string& ringGear() const { return m_ringGear; }
 
     class Handle {
     public:
         ControllerReport calcReport(const SimTK::State& state) const;
-        /// Sets the law parameter `name` in `state` (Instance stage); throws InputError naming
-        /// the known parameters for an unknown name.
-        void setParameter(SimTK::State& state, const std::string& name, double value) const;
-        double getParameter(const SimTK::State& state, const std::string& name) const;
 
     private:
         friend class Controller;
@@ -81,10 +81,13 @@ public:
     };
     Handle bind(const Model& model) const;
 
+    /// The outputs of a controller running `law`: desired_angle, torque, the law's states.
+    static std::shared_ptr<const OutputTable> outputsFor(const ControlLaw& law);
+
 private:
     const Motor* m_motor = nullptr;
     const LoadCell* m_cell = nullptr;
-    std::string m_ringJoint;
+    std::string m_ringJoint, m_ringGear;
 };
 
 /// Controller built from spec S (S derives from ControllerFields) running law L.
@@ -97,13 +100,7 @@ public:
     const ControllerFields& fields() const override { return m_spec; }
 
     const ControlLaw& law() const override { return m_law; }
-    std::vector<double> parameters() const override { return m_spec.parameters(); }
-    /// the law's parameters, by their attribute names (S::parameterAttributes())
-    std::vector<std::string> stateAttributes() const override { return S::parameterAttributes(); }
-    void applyStateAttributes(const Model& model, const ComponentSpec& spec,
-                              SimTK::State& state) const override {
-        setParameters(model, state, specAs<S>(*this, spec).parameters());
-    }
+    static std::shared_ptr<const OutputTable> outputs() { return outputsFor(L()); }
 
 private:
     S m_spec;
@@ -116,7 +113,8 @@ template <class S>
 void addControllerAttributes(AttributeTable& t) {
     t.reference<S>("motor", &S::motor).refersTo("Motor").doc("the motor it drives");
     t.reference<S>("load_cell", &S::load_cell).refersTo("LoadCell").doc("the load cell it reads");
-    t.text<S>("ring_gear", &S::ring_gear).doc("coordinate of the ring part's gear (for IK)");
+    t.text<S>("ring_gear", &S::ring_gear)
+        .doc("coordinate of the ring part's gear, for IK (default: the joint carrying the ring)");
     t.real<S>("gear_ratio", &S::gear_ratio).doc("ring gear angle / motor angle");
     t.real<S>("sample_rate", &S::sample_rate)
         .unit("Hz")

@@ -11,8 +11,6 @@ class Registry;
 /// Passive mode: zero torque; the exoskeleton feels only the motor's damping and friction.
 struct PassiveControllerSpec : SpecOf<PassiveControllerSpec>, ControllerFields {
     static constexpr const char* kTypeName = "PassiveController";
-    std::vector<double> parameters() const { return {}; }
-    static std::vector<std::string> parameterAttributes() { return {}; }
 };
 using PassiveController = ControllerOf<PassiveControllerSpec, PassiveLaw>;
 
@@ -22,8 +20,6 @@ struct PDControllerSpec : SpecOf<PDControllerSpec>, ControllerFields {
     double kp = 1;            ///< N*m/rad
     double kd = 0;            ///< N*m*s/rad
     double target_angle = 0;  ///< theta_d, rad
-    std::vector<double> parameters() const { return {kp, kd, target_angle}; }
-    static std::vector<std::string> parameterAttributes() { return {"kp", "kd", "target_angle"}; }
 };
 using PDController = ControllerOf<PDControllerSpec, PDLaw>;
 
@@ -34,8 +30,6 @@ struct AdmittanceControllerSpec : SpecOf<AdmittanceControllerSpec>, ControllerFi
     double c = 0.01;  ///< virtual damping, N*s/m
     double kp = 1;    ///< N*m/rad
     double kd = 0;    ///< N*m*s/rad
-    std::vector<double> parameters() const { return {m, c, kp, kd}; }
-    static std::vector<std::string> parameterAttributes() { return {"m", "c", "kp", "kd"}; }
 };
 using AdmittanceController = ControllerOf<AdmittanceControllerSpec, AdmittanceLaw>;
 

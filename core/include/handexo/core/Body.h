@@ -6,14 +6,18 @@
 /// Frames: B, the body frame. The centre of mass and the inertia are given in B.
 
 #include "handexo/base/Component.h"
+#include "handexo/base/Output.h"
 
 namespace SimTK {
 template <class P>
 class MassProperties_;
 typedef MassProperties_<double> MassProperties;
+class SimbodyMatterSubsystem;
 }  // namespace SimTK
 
 namespace handexo {
+
+class BodyFrame;
 
 struct BodySpec : SpecOf<BodySpec> {
     static constexpr const char* kTypeName = "Body";
@@ -35,7 +39,27 @@ public:
     /// Simbody mass properties about the body origin.
     SimTK::MassProperties massProperties() const;
 
+    /// Where the body is, at a State (realized to Position); mobilized bodies and geared
+    /// followers alike.
+    class Handle {
+    public:
+        /// p_GBo, m: the body frame's origin in ground.
+        Vec3 calcPosition(const SimTK::State& state) const;
+        /// R_GB as a unit quaternion (w, x, y, z), w >= 0.
+        Quaternion calcOrientation(const SimTK::State& state) const;
+
+    private:
+        friend class Body;
+        Handle(const SimTK::SimbodyMatterSubsystem& matter, const BodyFrame& frame)
+            : m_matter(&matter), m_frame(&frame) {}
+        const SimTK::SimbodyMatterSubsystem* m_matter;
+        const BodyFrame* m_frame;
+    };
+    Handle bind(const Model& model) const;
+
     static std::shared_ptr<const AttributeTable> attributes();
+    /// position, orientation (in ground).
+    static std::shared_ptr<const OutputTable> outputs();
 };
 
 /// Why `I` (about the centre of mass) is not a physical inertia, or "" when it is one: it must be

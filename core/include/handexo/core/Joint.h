@@ -8,9 +8,12 @@
 /// lies on F's origin. Axes are given in F.
 
 #include "handexo/base/Component.h"
+#include "handexo/base/Output.h"
 #include "handexo/core/Body.h"
 
 namespace handexo {
+
+class CoordinateHandle;
 
 /// The fields every joint spec has (mixed into each joint's spec).
 struct JointFrames {
@@ -59,6 +62,8 @@ public:
     }
     std::vector<std::string> requiredBodies() const override { return {this->spec().parent}; }
     std::vector<std::string> providedBodies() const override { return {this->spec().child}; }
+    /// One of this joint's coordinates in a built model (defined in JointFrames.h).
+    CoordinateHandle bindCoordinate(const Model& model, const std::string& coordinate) const;
 
 protected:
     const Body& childBody() const { return *m_child; }

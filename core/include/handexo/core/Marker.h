@@ -3,6 +3,7 @@
 /// A named point (station) fixed on a body, e.g. a ring attachment or a landmark.
 
 #include "handexo/base/Component.h"
+#include "handexo/base/Output.h"
 
 namespace handexo {
 
@@ -22,6 +23,22 @@ public:
     void describe(const Model& model, const SimTK::State& state,
                   nlohmann::json& out) const override;
     static std::shared_ptr<const AttributeTable> attributes();
+    /// position (in ground).
+    static std::shared_ptr<const OutputTable> outputs();
+
+    /// The station in a built model.
+    class Handle {
+    public:
+        /// Where the point is in ground, m (Position).
+        Vec3 calcLocation(const SimTK::State& state) const;
+
+    private:
+        friend class Marker;
+        Handle(const Model& model, std::string name) : m_model(&model), m_name(std::move(name)) {}
+        const Model* m_model;
+        std::string m_name;
+    };
+    Handle bind(const Model& model) const { return Handle(model, name()); }
 };
 
 }  // namespace handexo

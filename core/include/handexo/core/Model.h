@@ -55,6 +55,21 @@ public:
     /// realized to Velocity. Copy it to start a run.
     const SimTK::State& initialState() const;
 
+    /// State-held attributes (Attribute::inState): every component keeps them in the State, so
+    /// one built model serves runs that differ in them. The value of `component`.`attribute` in
+    /// `state` (its numbers: one, or three for a vector); std::out_of_range naming the known ones
+    /// when there is no such State-held attribute.
+    std::vector<double> getStateParameter(const SimTK::State& state, const std::string& component,
+                                          const std::string& attribute) const;
+    void setStateParameter(SimTK::State& state, const std::string& component,
+                           const std::string& attribute, const std::vector<double>& value) const;
+    /// Writes every State-held attribute of the component `spec` names, as `spec` has it (an
+    /// edited copy of the component's spec, say), into `state`. std::invalid_argument for a spec
+    /// of another type than the component's.
+    void applyStateParameters(const ComponentSpec& spec, SimTK::State& state) const;
+    /// The State-held attributes of `component` (names, in its table's order).
+    std::vector<std::string> stateParameterNames(const std::string& component) const;
+
 private:
     struct Impl;
     std::unique_ptr<Impl> m_impl;

@@ -29,6 +29,8 @@ public:
                                        double ratio) const;
 
     static std::shared_ptr<const AttributeTable> attributes();
+    /// value and speed of each coordinate, addressed COORDINATE.value, COORDINATE.speed.
+    static std::shared_ptr<const OutputTable> outputs();
 };
 
 namespace detail {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "handexo/core/BodyFrame.h"
+#include "handexo/core/StateParameter.h"
 
 namespace handexo {
 
@@ -42,6 +43,32 @@ struct CoordinateInfo {
     bool isFollower() const { return !follows.empty(); }
 };
 
+class SystemBuilder;
+
+/// A coordinate resolved once for reading during a run (SystemBuilder::coordinateHandle); a
+/// geared follower's is read through its driver.
+class CoordinateHandle {
+public:
+    /// q, rad (state realized to Time or later).
+    double getValue(const SimTK::State& state) const {
+        const double q = m_matter->getMobilizedBody(m_body).getOneQ(state, m_q);
+        return m_follower ? m_ratio * q + 0.0 : q;  // (+ 0.0: no -0 for a follower)
+    }
+    /// qdot, rad/s.
+    double getSpeed(const SimTK::State& state) const {
+        const double u = m_matter->getMobilizedBody(m_body).getOneU(state, m_q);
+        return m_follower ? m_ratio * u : u;
+    }
+
+private:
+    friend class SystemBuilder;
+    const SimTK::SimbodyMatterSubsystem* m_matter = nullptr;
+    SimTK::MobilizedBodyIndex m_body;  // the mobilizer carrying q (a follower's driver)
+    int m_q = 0;
+    double m_ratio = 1;
+    bool m_follower = false;
+};
+
 /// A named point fixed on a body.
 struct StationInfo {
     std::string name;
@@ -49,9 +76,12 @@ struct StationInfo {
     SimTK::Vec3 location;  ///< p_BS, m, in the body frame
 };
 
+class ParameterStore;
+
 class SystemBuilder {
 public:
     SystemBuilder();
+    ~SystemBuilder();
     SystemBuilder(const SystemBuilder&) = delete;
     SystemBuilder& operator=(const SystemBuilder&) = delete;
 
@@ -90,6 +120,8 @@ public:
     SimTK::UIndex uIndex(const SimTK::State& state, const std::string& name) const;
     /// The coordinate's value (rad) and speed (rad/s), followers' included.
     double getCoordinateValue(const SimTK::State& state, const std::string& name) const;
+    /// The coordinate resolved for fast reading (std::out_of_range for an unknown name).
+    CoordinateHandle coordinateHandle(const std::string& name) const;
     double getCoordinateSpeed(const SimTK::State& state, const std::string& name) const;
 
     /// Declared by a gear train in Component::prepare(), before any joint is built: the joint of
@@ -103,6 +135,17 @@ public:
     const std::vector<StationInfo>& stations() const { return m_stations; }
     /// Where station `name` is in ground, m (state realized to Position), on any kind of body.
     SimTK::Vec3 calcStationLocation(const SimTK::State& state, const std::string& name) const;
+
+    /// Registers the State-held value of attribute `attribute` of component `owner` (an
+    /// attribute marked inState()), starting at `initial`. The model does this for every such
+    /// attribute before any component is added.
+    void addStateParameter(const std::string& owner, const std::string& attribute,
+                           std::vector<double> initial);
+    /// The handle a component reads its State-held attribute through (from addToSystem on);
+    /// std::logic_error when the attribute was not registered.
+    StateParameter stateParameter(const std::string& owner, const std::string& attribute) const;
+    /// Adds the element that allocates the State-held values: once, after every component.
+    void finish();
 
     /// Simbody elements a component added, under the component's name. For a Force::Custom, pass
     /// its implementation too: Simbody hides it, and devices reach their own element through it.
@@ -129,6 +172,8 @@ private:
     std::map<std::string, SimTK::ForceIndex> m_forceIndices;
     std::map<std::string, SimTK::Force::Custom::Implementation*> m_customForces;
     std::map<std::string, std::vector<SimTK::ConstraintIndex>> m_constraints;
+    std::unique_ptr<ParameterStore> m_parameters;  // until finish() hands it to Simbody
+    const ParameterStore* m_parameterView = nullptr;
 };
 
 /// Simbody rotation from body-fixed x-y-z angles (rad).

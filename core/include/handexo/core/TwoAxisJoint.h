@@ -31,6 +31,8 @@ public:
         return {firstCoordinateName(), secondCoordinateName()};
     }
     static std::shared_ptr<const AttributeTable> attributes();
+    /// value and speed of each coordinate, addressed COORDINATE.value, COORDINATE.speed.
+    static std::shared_ptr<const OutputTable> outputs();
 };
 
 }  // namespace handexo

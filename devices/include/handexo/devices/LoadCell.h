@@ -11,6 +11,7 @@
 /// deterministic function of (seed, k), so a run is repeatable and needs no generator state.
 
 #include "handexo/base/Component.h"
+#include "handexo/base/Output.h"
 #include "handexo/devices/RingBushing.h"
 
 namespace handexo {
@@ -46,6 +47,8 @@ public:
         Vec3 calcReadingWithoutNoise(const SimTK::State& state) const;
         /// Sample `sample` as the sensor reports it: force + bias + noise, N.
         Vec3 calcReading(const SimTK::State& state, long sample) const;
+        /// The sample the sensor takes at the state's time: round(t * sample_rate).
+        long sampleAt(const SimTK::State& state) const;
         /// The noise of sample `sample`, N (zero-mean Gaussian, fixed by the seed).
         Vec3 noiseOf(long sample) const;
         /// Centre of the ring carrying the sensor, in ground, m (Position).
@@ -67,6 +70,8 @@ public:
     Handle bind(const SystemBuilder& built) const;
 
     static std::shared_ptr<const AttributeTable> attributes();
+    /// force, reading (with bias and noise), deflection; all in the sensor frame C.
+    static std::shared_ptr<const OutputTable> outputs();
 
 private:
     const RingBushing* m_bushing = nullptr;

@@ -7,9 +7,11 @@
 /// 0 when none is attached), sat() clips it to +-torque_limit (stall torque 4.1 N*m at 12 V),
 /// w the gear speed (rad/s), b the viscous damping (N*m*s/rad) and tau_c a smooth Coulomb friction
 /// (N*m) with transition speed w_c (rad/s). Damping and friction are what the passive
-/// (unpowered-torque) mode feels; both are Instance-stage values a sweep may change.
+/// (unpowered-torque) mode feels; both are held in the State (Attribute::inState), so a sweep
+/// changes them without rebuilding the system.
 
 #include "handexo/base/Component.h"
+#include "handexo/base/Output.h"
 
 namespace SimTK {
 class State;
@@ -48,10 +50,6 @@ public:
     void connect(ConnectContext& context) override;
     std::vector<std::string> requiredComponents() const override { return {m_joint}; }
     void addToSystem(SystemBuilder& builder) const override;
-    /// damping and coulomb_friction
-    std::vector<std::string> stateAttributes() const override;
-    void applyStateAttributes(const Model& model, const ComponentSpec& spec,
-                              SimTK::State& state) const override;
     void describe(const Model& model, const SimTK::State& state,
                   nlohmann::json& out) const override;
 
@@ -63,10 +61,6 @@ public:
     class Handle {
     public:
         MotorTorques calcTorques(const SimTK::State& state) const;
-        void setDamping(SimTK::State& state, double damping) const;
-        void setCoulombFriction(SimTK::State& state, double friction) const;
-        double getDamping(const SimTK::State& state) const;
-        double getCoulombFriction(const SimTK::State& state) const;
 
     private:
         friend class Motor;
@@ -77,6 +71,9 @@ public:
     Handle bind(const SystemBuilder& built) const;
 
     static std::shared_ptr<const AttributeTable> attributes();
+    /// angle, speed, command, torque (the active torque sat(u)), damping_torque,
+    /// friction_torque, total_torque.
+    static std::shared_ptr<const OutputTable> outputs();
 
 private:
     std::string m_joint;

@@ -20,12 +20,13 @@
 /// coincident with S, -f on P at S, for axes on the ring), so the element stores
 /// V = 1/2 d^T K d and dissipates ddot^T C ddot, as Simbody's LinearBushing does for its
 /// translational part. The dissipated energy is integrated as one continuous state.
-/// Stiffness, damping and the finger station are Instance-stage values of the State: a sweep may
-/// change them without rebuilding the system.
+/// Stiffness and damping are held in the State (Attribute::inState), as is the finger station
+/// (placed at the assembly): a sweep may change them without rebuilding the system.
 
 #include <array>
 
 #include "handexo/base/Component.h"
+#include "handexo/base/Output.h"
 
 namespace SimTK {
 class State;
@@ -57,6 +58,12 @@ struct RingBushingOutputs {
     double potentialEnergy = 0;   ///< J
     double power = 0;             ///< dissipated power ddot^T C ddot, W
     double dissipatedEnergy = 0;  ///< J since the start of the run
+    /// Power of the bushing's force on the ring body (f at its point of application), W; with
+    /// powerOnFinger it sums to -(dV/dt + power).
+    double powerOnRing = 0;
+    /// Power of the bushing's force on the finger body (-f at its point), W: > 0 while the ring
+    /// pushes the finger along its motion.
+    double powerOnFinger = 0;
 };
 
 class RingBushing : public ComponentOf<RingBushingSpec> {
@@ -69,10 +76,6 @@ public:
     }
     void addToSystem(SystemBuilder& builder) const override;
     void initState(const Model& model, SimTK::State& state) const override;
-    /// stiffness and damping
-    std::vector<std::string> stateAttributes() const override;
-    void applyStateAttributes(const Model& model, const ComponentSpec& spec,
-                              SimTK::State& state) const override;
     void describe(const Model& model, const SimTK::State& state,
                   nlohmann::json& out) const override;
 
@@ -84,9 +87,6 @@ public:
         Vec3 ringCentreInGround(const SimTK::State& state) const;
         /// `v` (in the ring frame F) expressed in ground, at `state` (Position).
         Vec3 ringFrameToGround(const SimTK::State& state, const Vec3& v) const;
-        /// Changes the stiffness / damping in `state` (invalidates Instance stage).
-        void setStiffness(SimTK::State& state, const Vec3& k) const;
-        void setDamping(SimTK::State& state, const Vec3& c) const;
 
     private:
         friend class RingBushing;
@@ -98,6 +98,9 @@ public:
     Handle bind(const SystemBuilder& built) const;
 
     static std::shared_ptr<const AttributeTable> attributes();
+    /// deflection, deflection_rate, force (in F), force_ground, potential_energy, power
+    /// (dissipated), dissipated_energy, power_on_ring, power_on_finger, ring_centre.
+    static std::shared_ptr<const OutputTable> outputs();
 };
 
 }  // namespace handexo

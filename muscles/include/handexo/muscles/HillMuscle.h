@@ -21,6 +21,7 @@
 /// for the equations. Valid for any L_MT; a path shorter than l_ts is reported slack.
 
 #include "handexo/base/Component.h"
+#include "handexo/base/Output.h"
 #include "handexo/muscles/AppliedTension.h"
 #include "handexo/muscles/HillMuscleSpec.h"
 #include "handexo/muscles/MuscleFiber.h"
@@ -65,6 +66,29 @@ public:
     double calcTension(double pathLength, double lengtheningSpeed, double activation) const {
         return handexo::calcTension(spec(), pathLength, lengtheningSpeed, activation);
     }
+
+    /// The muscle in a built model: its path and its applied tension, resolved once.
+    class Handle {
+    public:
+        const HillMuscle& muscle() const { return *m_muscle; }
+        const MusclePath& path() const { return m_path; }
+        const AppliedTension& tension() const { return m_tension; }
+        /// The path at `state` (Velocity), lengthening speed included.
+        PathGeometry calcGeometry(const SimTK::State& state) const;
+
+    private:
+        friend class HillMuscle;
+        Handle(const HillMuscle& muscle, MusclePath path, AppliedTension tension)
+            : m_muscle(&muscle), m_path(std::move(path)), m_tension(tension) {}
+        const HillMuscle* m_muscle;
+        MusclePath m_path;
+        AppliedTension m_tension;
+    };
+    Handle bind(const Model& model) const;
+
+    /// length, lengthening_speed, moment_arm_<coordinate> (one per spanned coordinate),
+    /// max_active_force, passive_force, tension, fiber_length, normalized_fiber_length.
+    static std::shared_ptr<const OutputTable> outputs();
 };
 
 }  // namespace handexo

@@ -1,19 +1,26 @@
 #pragma once
 /// \file
-/// The hybrid inverse/forward dynamics study of the paper (section 2.3).
+/// The hybrid inverse/forward dynamics study of the paper (section 2.3), as a pipeline of named
+/// stages (docs/study-layer.md).
 ///
 /// \par What one run does
 /// The finger coordinates with a PrescribedCoordinate follow their trajectories (Simbody Motion,
 /// position level); everything else (the exoskeleton's gear train, the thumb) is integrated
-/// forward, driven by the motor torque and the ring forces. At every reported frame the run
-/// realizes the state to Acceleration, reads the torques the prescribed coordinates need
-/// (`findMotionForces`), computes each muscle's moment arms and maximum attainable force at that
-/// state, solves the load sharing problem (paper eq. 3) and records a row.
+/// forward, driven by the motor torque and the ring forces. Every frame (the Study's
+/// report_interval) runs the stages
+///   advance -> inverse_dynamics -> muscle_state -> analyses -> record -> (analyses') feedback:
+/// the integrator steps to the frame's time; the state is realized to Acceleration and the
+/// torques the prescribed coordinates need are read (`findMotionForces`); each muscle's path,
+/// moment arms, maximum attainable force, passive force and applied tension are computed; the
+/// analyses run (FrameAnalysis.h: load sharing, the lagged tension feedback, the run summary,
+/// the study file's and the program's own); the Report's columns are recorded (Report.h); and
+/// analyses may hand values back to the system for the next interval. Each stage is timed into
+/// summary.json's `timing` under its own name, each analysis under `timing.analyses`.
 ///
 /// \par Muscles that pull on free bodies
 /// A muscle that spans a forward-dynamics coordinate (the FDI ulnar head spans the thumb's CMC)
 /// applies its latest solved force to the system: after each frame its tension in the State ramps
-/// linearly from its present value to the solved a * fmax over the next report interval (a
+/// linearly from its present value to the solved a * fmax over the next frame interval (a
 /// first-order hold, one frame late). The tension is thus continuous in time and the integrator
 /// never restarts, which keeps an implicit integrator's step size and order. The torques that
 /// tension already exerts on the prescribed coordinates are added back to the ID torques before
@@ -24,6 +31,7 @@
 #include <nlohmann/json.hpp>
 
 #include "handexo/base/Table.h"
+#include "handexo/studies/FrameAnalysis.h"
 
 namespace SimTK {
 class State;
@@ -33,8 +41,9 @@ namespace handexo {
 
 class Model;
 class ModelSpec;
+struct StudyParts;
 
-/// A finished run: the table (one row per frame) and its summary.
+/// A finished run: the table (one row per recorded frame) and its summary.
 struct StudyRun {
     Table table;
     nlohmann::json summary;
@@ -42,24 +51,28 @@ struct StudyRun {
 
 class HybridStudy {
 public:
-    /// Finds the study's parts in `model` (a Study element, at least one PrescribedCoordinate, the
-    /// motor, load cell and controller, the muscles, LoadSharing). Throws InputError naming what
-    /// is missing.
+    /// Finds the study's parts in `model` (a Study element, at least one PrescribedCoordinate,
+    /// one controller with its motor and load cell, the muscles, the analysis elements such as
+    /// LoadSharing, an optional Report). Throws InputError naming what is missing.
     explicit HybridStudy(const Model& model);
-    /// The same, with the Study and LoadSharing settings taken from `settings` (an edited copy of
-    /// model.spec(), say): they are not part of the Simbody system, so a sweep varies them per
-    /// run on one built model. `settings` is copied; it need not outlive the study.
+    /// The same, with the settings elements (Study, LoadSharing, Report, analyses) taken from
+    /// `settings` (an edited copy of model.spec(), say): they are not part of the Simbody system,
+    /// so a sweep varies them per run on one built model. `settings` is copied.
     HybridStudy(const Model& model, const ModelSpec& settings);
     ~HybridStudy();
 
+    /// Adds an analysis to every later run, after the study file's: `make` makes a fresh one for
+    /// each run.
+    void addAnalysis(FrameAnalysisFactory make);
+
     /// Runs from `initial` (a state of the model, e.g. model.initialState() with parameters set).
     /// `progress` is called with the fraction done, at most every few milliseconds of work.
+    /// One study may run many times, one run at a time.
     StudyRun run(const SimTK::State& initial,
                  const std::function<void(double)>& progress = {}) const;
 
 private:
-    struct Parts;
-    std::unique_ptr<Parts> m_parts;
+    std::unique_ptr<StudyParts> m_parts;
 };
 
 }  // namespace handexo

@@ -4,7 +4,7 @@
 /// (SweepSummary.h), resuming where a previous run stopped.
 ///
 /// \par One built system per topology and worker
-/// Cases that differ only in values the State holds (Component::stateAttributes) or in the
+/// Cases that differ only in values the State holds (Attribute::inState) or in the
 /// study's settings (Study, LoadSharing) share one built Model; each case runs on its own State.
 /// A case that changes any other model value gets a Model built for its values, shared with the
 /// cases that change it the same way. Models are built on first use (a few tens of ms), one set

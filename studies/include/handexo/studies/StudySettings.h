@@ -11,7 +11,11 @@ namespace handexo {
 struct StudySettingsSpec : SpecOf<StudySettingsSpec> {
     static constexpr const char* kTypeName = "Study";
     double duration = 1.5;           ///< s
-    double report_interval = 0.001;  ///< s, one table row (and one load-sharing solve) each
+    double report_interval = 0.001;  ///< s, the frame interval: one load-sharing solve each
+    /// The coordinate whose motion defines the run's phases (closing while its speed >= 0,
+    /// opening otherwise); its value and speed lead the default columns, and a muscle with a
+    /// positive moment arm about it at the start is a flexor. "": the first PrescribedCoordinate.
+    std::string motion_coordinate;
     /// cpodes | rk_merson | rk3 | rk_feldberg | semi_explicit_euler2. The default, CPodes (BDF,
     /// Newton), is implicit: the ring spring-dampers on the light gears and thumb make the system
     /// stiff, which holds explicit methods to steps of ~0.3 ms (models/README.md).

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "StudySummary.h"
+#include "RunSummary.h"
 
 using namespace handexo;
 
@@ -29,44 +29,40 @@ TEST(OscillationIndex, SmallForTheMotionLargeForAnOscillation) {
     EXPECT_EQ(oscillationIndex(t, std::vector<double>(t.size(), 0.0), 0.15), 0.0);
 }
 
-TEST(SummarizeRun, PeaksMeansAndGroups) {
-    Table table(
-        {"time", "ring_force_z", "motor_angle", "motor_torque", "activation_F", "activation_E"});
+TEST(SummarizeSamples, Peaks) {
+    RunSamples in;
     for (int i = 0; i <= 100; ++i) {
         const double t = i * 0.01;
-        table.appendRow({t, -2 * std::sin(M_PI * t), 0.2 * std::sin(M_PI * t), 0.05, 0.4, 0.1});
+        in.time.push_back(t);
+        in.ringForceZ.push_back(-2 * std::sin(M_PI * t));
+        in.motorAngle.push_back(0.2 * std::sin(M_PI * t));
+        in.motorTorque.push_back(0.05);
+        in.motionSpeed.push_back(1);
     }
-    StudySummaryInputs in;
-    in.muscles = {"F", "E"};
-    in.flexor = {true, false};
-    in.failures = 2;
-    const auto s = summarizeRun(table, in);
+    const auto s = summarizeSamples(in, 0.15, 0.1);
     EXPECT_NEAR(s["peak_ring_force_z"].get<double>(), 2.0, 1e-12);            // max |f|
     EXPECT_NEAR(s["peak_ring_force_z_extension"].get<double>(), 2.0, 1e-12);  // f = -2 sin
     EXPECT_NEAR(s["peak_ring_force_z_flexion"].get<double>(), 0.0, 1e-12);
     EXPECT_NEAR(s["peak_motor_angle_deg"].get<double>(), 0.2 * 180 / M_PI, 1e-9);
     EXPECT_NEAR(s["peak_motor_torque"].get<double>(), 0.05, 1e-15);
-    EXPECT_NEAR(s["mean_activation_flexors"].get<double>(), 0.4, 1e-12);
-    EXPECT_NEAR(s["mean_activation_extensors"].get<double>(), 0.1, 1e-12);
-    EXPECT_EQ(s["load_sharing_failures"], 2);
     EXPECT_EQ(s["oscillating"], false);
+    EXPECT_EQ(s["frames"], 101);
 }
 
-TEST(SummarizeRun, PeaksByPhaseOfTheMotion) {
+TEST(SummarizeSamples, PeaksByPhaseOfTheMotion) {
     // closing (speed >= 0) for t < 0.5, opening after; the force peaks at 3 closing, 1 opening
-    Table table({"time", "q_speed", "ring_force_z", "motor_angle", "motor_torque"});
+    RunSamples in;
     for (int i = 0; i <= 100; ++i) {
         const double t = i * 0.01;
-        const double f = t < 0.5 ? 3 * std::sin(2 * M_PI * t) : -std::sin(2 * M_PI * t);
-        table.appendRow({t, std::cos(M_PI * t), f, 0, t < 0.505 ? 0.2 : -1.0});
+        in.time.push_back(t);
+        in.motionSpeed.push_back(std::cos(M_PI * t));
+        in.ringForceZ.push_back(t < 0.5 ? 3 * std::sin(2 * M_PI * t) : -std::sin(2 * M_PI * t));
+        in.motorAngle.push_back(0);
+        in.motorTorque.push_back(t < 0.505 ? 0.2 : -1.0);
     }
-    StudySummaryInputs in;
-    in.drivenSpeedColumn = "q_speed";
-    const auto s = summarizeRun(table, in);
+    const auto s = summarizeSamples(in, 0.15, 0.1);
     EXPECT_NEAR(s["peak_ring_force_z_closing"].get<double>(), 3.0, 1e-12);
     EXPECT_NEAR(s["peak_ring_force_z_opening"].get<double>(), 1.0, 1e-12);
     EXPECT_NEAR(s["peak_ring_force_z"].get<double>(), 3.0, 1e-12);
     EXPECT_NEAR(s["mean_motor_torque_closing"].get<double>(), 0.2, 1e-12);
-    in.drivenSpeedColumn.clear();
-    EXPECT_FALSE(summarizeRun(table, in).contains("peak_ring_force_z_closing"));
 }
