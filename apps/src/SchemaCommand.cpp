@@ -25,6 +25,7 @@ nlohmann::json tableJson(const AttributeTable& table) {
         if (!a.referenceKind().empty()) e["refers_to"] = a.referenceKind();
         if (!a.choiceList().empty()) e["choices"] = a.choiceList();
         if (a.acceptsDegrees()) e["degrees_attribute"] = a.name() + "_deg";
+        if (a.isInState()) e["in_state"] = true;
         attributes.push_back(e);
     }
     nlohmann::json children = nlohmann::json::array();
@@ -37,6 +38,39 @@ nlohmann::json tableJson(const AttributeTable& table) {
     return {{"attributes", attributes}, {"children", children}};
 }
 
+nlohmann::json outputsJson(const OutputTable& table) {
+    nlohmann::json outputs = nlohmann::json::array();
+    for (const auto& e : table.entries()) {
+        const OutputInfo& o = e.info;
+        nlohmann::json j{{"name", o.name},
+                         {"type", toString(o.type)},
+                         {"unit", o.unit},
+                         {"stage", toString(o.stage)},
+                         {"doc", o.doc}};
+        if (o.perCoordinate) j["per_coordinate"] = true;
+        outputs.push_back(j);
+    }
+    return outputs;
+}
+
+void printOutputs(const nlohmann::json& outputs, const std::string& indent) {
+    if (outputs.empty()) return;
+    std::cout << indent << "outputs (in a <Report>: "
+              << (outputs.front().value("per_coordinate", false) ? "COORDINATE" : "NAME")
+              << ".OUTPUT):\n";
+    for (const auto& o : outputs) {
+        std::string detail = o["type"].get<std::string>();
+        if (!o["unit"].get<std::string>().empty()) detail += ", " + o["unit"].get<std::string>();
+        detail += ", stage " + o["stage"].get<std::string>();
+        const std::string name = o["name"].get<std::string>();
+        std::cout << indent << "    " << std::left << std::setw(24) << name
+                  << (name.size() >= 24 ? "\n" + indent + std::string(28, ' ') : "")
+                  << o["doc"].get<std::string>() << "\n"
+                  << indent << std::setw(28) << ""
+                  << "(" << detail << ")\n";
+    }
+}
+
 void printTable(const nlohmann::json& t, const std::string& indent) {
     for (const auto& a : t["attributes"]) {
         std::string detail = a["type"].get<std::string>();
@@ -44,6 +78,7 @@ void printTable(const nlohmann::json& t, const std::string& indent) {
         if (a.contains("bounds")) detail += ", " + a["bounds"].get<std::string>();
         detail += a["required"].get<bool>() ? ", required"
                                             : ", default " + a["default"].get<std::string>();
+        if (a.value("in_state", false)) detail += ", in the State";
         const std::string name = a["name"].get<std::string>();
         std::cout << indent << std::left << std::setw(28) << name
                   << (name.size() >= 28 ? "\n" + indent + std::string(28, ' ') : "")
@@ -84,6 +119,7 @@ void addSchemaCommand(CLI::App& app) {
             const ComponentType& t = r.get(tag);
             all[tag] = tableJson(*t.attributes);
             all[tag]["doc"] = t.doc;
+            all[tag]["outputs"] = outputsJson(*t.outputs);
         }
         if (*json) {
             std::cout << all.dump(2) << '\n';
@@ -93,6 +129,7 @@ void addSchemaCommand(CLI::App& app) {
             std::cout << "<" << tag << ">  " << all[tag]["doc"].get<std::string>() << "\n"
                       << "    name                        unique name (text, required)\n";
             printTable(all[tag], "    ");
+            printOutputs(all[tag]["outputs"], "    ");
             std::cout << '\n';
         }
     });

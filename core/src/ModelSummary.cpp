@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "handexo/core/Model.h"
+#include "handexo/core/ModelOutputs.h"
 #include "handexo/core/SystemBuilder.h"
 
 namespace handexo {
@@ -41,6 +42,15 @@ nlohmann::json summarizeModel(const Model& model) {
     for (const auto& c : model.components()) {
         json entry{{"name", c->name()}, {"type", c->typeName()}};
         c->describe(model, state, entry);
+        // what a Report, an analysis or a control law can read of it
+        json outputs = json::array();
+        for (const BoundOutput& b : bindOutputs(model, *c))
+            outputs.push_back({{"name", b.name},
+                               {"path", b.path()},
+                               {"type", toString(b.info->type)},
+                               {"unit", b.info->unit},
+                               {"stage", toString(b.info->stage)}});
+        entry["outputs"] = outputs;
         switch (c->kind()) {
             case ComponentKind::Body:
                 bodies.push_back(entry);

@@ -9,7 +9,7 @@
   <!-- CPodes (implicit BDF) at 1e-3 matches an RK-Merson run at 1e-8 to 0.02% in peak ring
        force, with a tenth of the realizations (models/README.md) -->
   <Study name="study" duration="1.5" report_interval="0.001" integrator="cpodes"
-         accuracy="1e-3"/>
+         accuracy="1e-3" motion_coordinate="mcp_flexion"/>
 
   <!-- the ID joints: a raised cosine (smooth, symmetric) for the MCP, the others held -->
   <PrescribedCoordinate name="mcp_motion" coordinate="mcp_flexion" shape="raised_cosine"
@@ -19,9 +19,12 @@
   <PrescribedCoordinate name="dip_hold" coordinate="dip_flexion" shape="constant" offset="0"/>
 
   <!-- virtual mass at the ring centre, driven by the load cell; IK to the motor angle; eq. 1 -->
-  <AdmittanceController name="controller" motor="motor" load_cell="load_cell" m="0.01" c="0.01"
+  <AdmittanceController name="controller" motor="motor" load_cell="load_cell"
+                        ring_gear="index_gear_angle" gear_ratio="-1" m="0.01" c="0.01"
                         kp="1" kd="0"/>
 
-  <!-- paper eq. 3: p = 2, w = 100 -->
-  <LoadSharing name="load_sharing" solver="auto" p="2" w="100"/>
+  <!-- paper eq. 3: p = 2, w = 100, over the index joints (the thumb is forward dynamics; the
+       FDI ulnar head, which pulls on it, applies its solved force: tension_feedback) -->
+  <LoadSharing name="load_sharing" solver="auto" p="2" w="100"
+               coordinates="mcp_flexion mcp_abduction pip_flexion dip_flexion"/>
 </handexo>
