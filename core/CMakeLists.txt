@@ -1,7 +1,7 @@
 handexo_add_library(NAME core SIMBODY_PCH
     SOURCES
         src/Body.cpp src/BodyFrame.cpp src/CoordinateSpringDamper.cpp src/CoreTypes.cpp
-        src/Gravity.cpp src/Marker.cpp src/Model.cpp src/ModelSummary.cpp src/PinJoint.cpp
+        src/Geometry.cpp src/Gravity.cpp src/Marker.cpp src/Model.cpp src/ModelSummary.cpp src/PinJoint.cpp
         src/SystemBuilder.cpp src/TwoAxisJoint.cpp src/WeldJoint.cpp
     PUBLIC_DEPS handexo::base SimTKsimbody SimTKmath SimTKcommon Eigen3::Eigen
         nlohmann_json::nlohmann_json)

@@ -18,6 +18,9 @@ std::shared_ptr<const AttributeTable> Body::attributes() {
         .doc("centre of mass in the body frame");
     t->inertia("inertia", &BodySpec::inertia)
         .doc("inertia about the centre of mass in the body frame: Ixx Iyy Izz Ixy Ixz Iyz");
+    t->children("Geometry", &BodySpec::geometry, geometryAttributes(),
+                "a shape to draw the body with (sphere, capsule, cylinder, box, ellipsoid, torus, "
+                "mesh); none: a default shape");
     return t;
 }
 
@@ -41,6 +44,9 @@ std::string inertiaProblem(const Inertia6& I) {
 void Body::validate(Diagnostics& diagnostics) const {
     const std::string problem = inertiaProblem(spec().inertia);
     if (!problem.empty()) error(diagnostics, "inertia " + problem);
+    for (const GeometrySpec& g : spec().geometry)
+        for (const std::string& p : geometryProblems(g))
+            diagnostics.error(g.where, typeName(), name(), "<Geometry> " + p);
 }
 
 SimTK::MassProperties Body::massProperties() const {

@@ -4,8 +4,13 @@
 /// that names it as its child; every body needs exactly one such joint.
 ///
 /// Frames: B, the body frame. The centre of mass and the inertia are given in B.
+///
+/// \par Geometry
+/// Optional `<Geometry>` children say what the body looks like (Geometry.h); they are drawn by
+/// the viewer and play no part in the dynamics.
 
 #include "handexo/base/Component.h"
+#include "handexo/core/Geometry.h"
 
 namespace SimTK {
 template <class P>
@@ -21,6 +26,7 @@ struct BodySpec : SpecOf<BodySpec> {
     Vec3 center_of_mass{0, 0, 0};  ///< p_Bo_Bcm, m, in B
     Inertia6 inertia{0, 0, 0,
                      0, 0, 0};  ///< about the centre of mass, in B: Ixx Iyy Izz Ixy Ixz Iyz
+    std::vector<GeometrySpec> geometry;  ///< what it looks like (none: the viewer's default)
 };
 
 class Body : public ComponentOf<BodySpec> {
