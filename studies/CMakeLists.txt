@@ -10,6 +10,7 @@ handexo_add_library(NAME studies SIMBODY_PCH
         src/ParametricStudy.cpp
         src/PrescribedCoordinate.cpp
         src/RunFiles.cpp
+        src/StateRecorder.cpp
         src/StudyIntegrator.cpp
         src/StudySettings.cpp
         src/StudySummary.cpp

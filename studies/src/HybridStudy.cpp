@@ -18,6 +18,7 @@
 #include "handexo/studies/LoadSharingSettings.h"
 #include "handexo/studies/LoadSharingSolverFactory.h"
 #include "handexo/studies/PrescribedCoordinate.h"
+#include "handexo/studies/StateRecorder.h"
 #include "handexo/studies/StudySettings.h"
 
 namespace handexo {
@@ -194,6 +195,9 @@ StudyRun HybridStudy::run(const SimTK::State& initial,
     const StudySettingsSpec& settings = *p.settings;
     const int frames = int(std::floor(settings.duration / settings.report_interval + 1e-9)) + 1;
     table.reserve(frames);
+    const StateRecorder recorder(model);  // the frames' states, for the viewer (states.csv)
+    Table states = recorder.makeTable();
+    states.reserve(frames);
 
     std::unique_ptr<SimTK::Integrator> integrator = makeStudyIntegrator(model.system(), settings);
     // the time stepper handles the events (a sampled controller's loop) between frames
@@ -286,6 +290,7 @@ StudyRun HybridStudy::run(const SimTK::State& initial,
         row[c++] = statusCode(result.status);
         row[c++] = result.iterations;
         table.appendRow(row);
+        recorder.record(s, states);
 
         // the muscles that pull on free bodies ramp to their solved force over the next interval:
         // continuous in time, so the integrator goes on without a restart (the frame's state is
@@ -307,6 +312,7 @@ StudyRun HybridStudy::run(const SimTK::State& initial,
 
     StudyRun run;
     run.table = std::move(table);
+    run.states = std::move(states);
     StudySummaryInputs inputs;
     inputs.flexor = p.flexor;
     for (const auto* m : p.muscles) inputs.muscles.push_back(m->name());

@@ -114,8 +114,9 @@ struct ParametricStudy::Impl {
         return b->model;
     }
 
-    // one case, start to finish, on worker `worker`'s models; throws on failure
-    StudyRun runCase(const SweepCase& c, int worker) const {
+    // one case, start to finish, on worker `worker`'s models, into `folder`; throws on failure
+    void runCase(const SweepCase& c, int worker, const std::string& folder,
+                 const SweepOptions& options) const {
         ModelSpec edited = studies.at(c.study);
         for (const auto& s : c.settings) {
             try {
@@ -133,7 +134,11 @@ struct ParametricStudy::Impl {
                 model->findComponent(s.component)
                     ->applyStateAttributes(*model, *edited.find(s.component), state);
         const HybridStudy study(*model, edited);
-        return study.run(state);
+        RunFileOptions files;
+        files.sto = options.writeSto;
+        files.states = options.writeStates;
+        if (options.writeStates) files.modelXml = runModelXml(edited, registry);
+        writeRunFiles(study.run(state), folder, files);
     }
 };
 
@@ -196,7 +201,7 @@ SweepReport ParametricStudy::run(const std::string& dir, const SweepOptions& opt
             writeFileAtomically(folder + "/case.json", caseRecord(c).dump(2) + "\n");
             bool failed = false;
             try {
-                writeRunFiles(m.runCase(c, id), folder, options.writeSto);
+                m.runCase(c, id, folder, options);
             } catch (const std::exception& e) {
                 failed = true;
                 writeFileAtomically(folder + "/failed.json",

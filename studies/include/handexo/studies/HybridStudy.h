@@ -34,10 +34,12 @@ namespace handexo {
 class Model;
 class ModelSpec;
 
-/// A finished run: the table (one row per frame) and its summary.
+/// A finished run: the table (one row per frame), its summary, and the state of every frame
+/// (StateRecorder.h: time, q and u of the independent coordinates; what the viewer replays).
 struct StudyRun {
     Table table;
     nlohmann::json summary;
+    Table states;
 };
 
 class HybridStudy {

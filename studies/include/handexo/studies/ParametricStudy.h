@@ -41,6 +41,8 @@ struct SweepOptions {
     int shard = 1, shards = 1;  ///< run shard K of N of the plan (SweepPlan::shard)
     bool retryFailed = false;   ///< rerun cases recorded as failed
     bool writeSto = false;      ///< also each case's timeseries.sto
+    /// also each case's states.csv and model.xml, so that `handexo view` can draw it
+    bool writeStates = false;
     /// called after each case, from the finishing worker (serialized)
     std::function<void(const SweepProgress&)> progress;
 };
