@@ -2,8 +2,10 @@ find_package(CLI11 REQUIRED)
 add_executable(handexo src/main.cpp src/CompareCommand.cpp src/PaperCommand.cpp
     src/ProcessCommand.cpp
     src/Progress.cpp src/Registry.cpp src/RunCommand.cpp src/SchemaCommand.cpp
-    src/SessionPaths.cpp src/SweepCommand.cpp src/SynthSessionCommand.cpp src/ValidateCommand.cpp)
-target_link_libraries(handexo PRIVATE handexo::paper handexo::studies handexo::signal CLI11::CLI11)
+    src/SessionPaths.cpp src/SnapshotCommand.cpp src/SweepCommand.cpp src/SynthSessionCommand.cpp
+    src/ValidateCommand.cpp src/ViewCommand.cpp)
+target_link_libraries(handexo PRIVATE handexo::paper handexo::viewer handexo::studies handexo::signal
+    CLI11::CLI11)
 target_compile_definitions(handexo PRIVATE HANDEXO_VERSION="${PROJECT_VERSION}"
     HANDEXO_SOURCE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
     HANDEXO_INSTALLED_MODELS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/handexo/models")

@@ -21,5 +21,13 @@ void addPaperCommand(CLI::App& app);
 void addProcessCommand(CLI::App& app);
 void addSynthSessionCommand(CLI::App& app);
 void addCompareCommand(CLI::App& app);
+void addViewCommand(CLI::App& app);
+void addSnapshotCommand(CLI::App& app);
+
+/// The page `handexo view` writes for one source when --out is not given.
+std::string defaultViewPath(const std::string& source);
+/// Writes the viewer page of `sources` to `out` (InputError when the page template is missing).
+void writeViewFor(const std::vector<std::string>& sources, const std::vector<std::string>& labels,
+                  const std::string& out);
 
 }  // namespace handexo::cli

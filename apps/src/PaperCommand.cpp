@@ -1,6 +1,7 @@
 // handexo paper --out DIR [--jobs N] [--set COMPONENT.ATTRIBUTE=VALUE ...] [--quiet]
 // The paper's section 3.2 in one command: the sweep models/studies/paper.xml, its table, the
-// comparison with the paper's numbers and Figs. 7-11. Rerunning it reuses the finished cases.
+// comparison with the paper's numbers, Figs. 7-11 and the pictures of Figs. 2b and 12. Rerunning
+// it reuses the finished cases.
 
 #include <chrono>
 #include <filesystem>
@@ -13,8 +14,10 @@
 #include "handexo/base/Diagnostics.h"
 #include "handexo/paper/PaperFigures.h"
 #include "handexo/paper/PaperReport.h"
+#include "handexo/paper/PaperSnapshots.h"
 #include "handexo/paper/StabilityMap.h"
 #include "handexo/studies/ParametricStudy.h"
+#include "handexo/studies/SweepSummary.h"
 
 namespace handexo::cli {
 
@@ -34,10 +37,11 @@ SweepPlan planWith(const std::string& file, const std::vector<std::string>& sett
 }
 
 SweepReport runWithBar(const SweepPlan& plan, const std::string& dir, int jobs, bool quiet,
-                       const std::string& label) {
+                       const std::string& label, bool states = false) {
     const ParametricStudy study(plan, registry());
     SweepOptions options;
     options.jobs = jobs;
+    options.writeStates = states;
     ProgressBar bar(label, quiet);
     options.progress = [&](const SweepProgress& p) {
         bar.update(p.total ? double(p.done) / p.total : 1.0,
@@ -87,7 +91,7 @@ void runStabilityMaps(const Options& o) {
 
 void addPaperCommand(CLI::App& app) {
     auto* cmd = app.add_subcommand(
-        "paper", "the paper's section 3.2: its cases, figures 7-11 and the comparison");
+        "paper", "the paper's section 3.2: its cases, figures 2b and 7-12 and the comparison");
     struct Options {
         std::string out, sweep;
         std::vector<std::string> settings;
@@ -96,7 +100,8 @@ void addPaperCommand(CLI::App& app) {
     };
     auto o = std::make_shared<Options>();
     cmd->add_option("--out", o->out,
-                    "output folder (paper_summary.csv, paper_comparison.md, figures/, cases/)")
+                    "output folder (paper_summary.csv, paper_comparison.md, figures/ with Figs. 2b "
+                    "and 7-12, cases/)")
         ->required();
     cmd->add_option("--jobs", o->jobs, "worker threads (default: the machine's cores)");
     cmd->add_option("--set", o->settings,
@@ -112,7 +117,14 @@ void addPaperCommand(CLI::App& app) {
         const auto start = std::chrono::steady_clock::now();
         const std::string file = o->sweep.empty() ? modelsDir() + "/studies/paper.xml" : o->sweep;
         const SweepPlan plan = planWith(file, o->settings);
-        const SweepReport report = runWithBar(plan, o->out, o->jobs, o->quiet, "paper");
+        // the pictures need each case's states: a case finished by an older handexo runs again
+        for (const SweepCase& c : plan.cases) {
+            const std::string folder = caseDir(o->out, c);
+            if (std::filesystem::exists(folder + "/summary.json") &&
+                !std::filesystem::exists(folder + "/states.csv"))
+                std::filesystem::remove(folder + "/summary.json");
+        }
+        const SweepReport report = runWithBar(plan, o->out, o->jobs, o->quiet, "paper", true);
         if (report.progress.failed > 0)
             throw InputError(std::to_string(report.progress.failed) +
                              " paper case(s) failed; see " + o->out + "/summary.csv");
@@ -121,7 +133,8 @@ void addPaperCommand(CLI::App& app) {
         const std::vector<PaperClaim> claims = comparePaper(cases);
         const std::string markdown = paperComparisonMarkdown(claims);
         writeFileAtomically(o->out + "/paper_comparison.md", markdown);
-        const auto problems = drawPaperFigures(o->out);
+        auto problems = drawPaperFigures(o->out);
+        for (auto& p : drawPaperSnapshots(o->out, cases, registry())) problems.push_back(p);
         for (const auto& p : problems) std::cerr << "handexo paper: " << p << '\n';
         const double seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -1,4 +1,4 @@
-// handexo run STUDY.xml --out DIR [--set component.attribute=value ...] [--quiet]
+// handexo run STUDY.xml --out DIR [--set component.attribute=value ...] [--view] [--quiet]
 
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -10,6 +10,7 @@
 #include "handexo/studies/HybridStudy.h"
 #include "handexo/studies/RunFiles.h"
 #include "handexo/studies/SweepPlan.h"
+#include "handexo/viewer/ViewerPage.h"
 
 namespace handexo::cli {
 
@@ -30,24 +31,36 @@ void addRunCommand(CLI::App& app) {
     struct Options {
         std::string study, out;
         std::vector<std::string> settings;
-        bool quiet = false;
+        bool quiet = false, view = false;
     };
     auto o = std::make_shared<Options>();
     cmd->add_option("STUDY", o->study, "study file (.xml)")->required();
-    cmd->add_option("--out", o->out, "output folder (timeseries.csv, timeseries.sto, summary.json)")
+    cmd->add_option("--out", o->out,
+                    "output folder (timeseries.csv, timeseries.sto, summary.json, states.csv, "
+                    "model.xml)")
         ->required();
     cmd->add_option("--set", o->settings, "change an attribute: COMPONENT.ATTRIBUTE=VALUE");
+    cmd->add_flag("--view", o->view, "also DIR/view.html, the run in 3D (as handexo view DIR)");
     cmd->add_flag("--quiet", o->quiet, "no progress bar");
     cmd->callback([o] {
+        if (o->view) requireViewerTemplate();  // what to install, before the run
         ModelSpec spec = readModelFile(o->study, registry());
         applySettings(spec, o->settings);
         Model model(std::move(spec), registry());
         HybridStudy study(model);
         ProgressBar bar("run", o->quiet);
         const StudyRun run = study.run(model.initialState(), [&](double f) { bar.update(f); });
-        writeRunFiles(run, o->out);
+        RunFileOptions files;
+        files.states = true;
+        files.modelXml = runModelXml(model.spec(), registry());
+        writeRunFiles(run, o->out, files);
         if (!o->quiet)
-            std::cerr << "wrote " << o->out << "/timeseries.csv, timeseries.sto, summary.json\n";
+            std::cerr << "wrote " << o->out
+                      << "/timeseries.csv, timeseries.sto, summary.json, states.csv, model.xml\n";
+        if (o->view) {
+            writeViewFor({o->out}, {}, defaultViewPath(o->out));
+            if (!o->quiet) std::cerr << "wrote " << defaultViewPath(o->out) << "\n";
+        }
     });
 }
 

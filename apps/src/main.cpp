@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
     handexo::cli::addProcessCommand(app);
     handexo::cli::addSynthSessionCommand(app);
     handexo::cli::addCompareCommand(app);
+    handexo::cli::addViewCommand(app);
+    handexo::cli::addSnapshotCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
