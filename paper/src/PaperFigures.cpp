@@ -1,11 +1,14 @@
 #include "handexo/paper/PaperFigures.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
 #include <thread>
 
 #include "handexo/base/AtomicFile.h"
+#include "handexo/base/Table.h"
 #include "handexo/signal/Figures.h"
 
 namespace handexo {
@@ -19,6 +22,7 @@ struct Series {
     double scale = 1;
     int dash = 1;  // gnuplot dash type
     std::string colour;
+    std::string file;  // the data file, relative to figures/ ("": the case's timeseries.csv)
 };
 
 struct Panel {
@@ -46,10 +50,11 @@ std::string plots(const std::vector<Panel>& panels, int columns, const std::stri
         out << "set title " << quoted(p.title) << "\nset ylabel " << quoted(p.ylabel) << "\nplot ";
         for (std::size_t i = 0; i < p.series.size(); ++i) {
             const Series& s = p.series[i];
-            out << (i ? ", \\\n     " : "") << quoted("../cases/" + s.caseId + "/timeseries.csv")
-                << " every 3 using 'time':(column(" << quoted(s.column) << ")*" << s.scale
-                << ") with lines lw 2 dt " << s.dash << " lc rgb " << quoted(s.colour) << " title "
-                << quoted(s.title);
+            const std::string file =
+                s.file.empty() ? "../cases/" + s.caseId + "/timeseries.csv" : s.file;
+            out << (i ? ", \\\n     " : "") << quoted(file) << " every 3 using 'time':(column("
+                << quoted(s.column) << ")*" << s.scale << ") with lines lw 2 dt " << s.dash
+                << " lc rgb " << quoted(s.colour) << " title " << quoted(s.title);
         }
         out << "\n";
     }
@@ -85,16 +90,67 @@ std::string activationFigure(const std::string& name) {
         "set style data histograms\nset style histogram clustered gap 1\n"
         "set style fill solid 0.8 border -1\nset boxwidth 0.9\nset xtics rotate by -35\n"
         "set yrange [0:*]\nset xlabel ''\nset ylabel 'mean activation (time mean of the group "
-        "mean)'\nset title 'Fig. 11: mean flexor and extensor activation per case'\n"
+        "mean)'\nset title 'Fig. 11 (bars): time-mean flexor and extensor activation per case'\n"
         "plot '../paper_summary.csv' using 'mean_activation_flexors':xtic(1) title 'flexors "
         "(FDS, FDP, FDI)' lc rgb '#d62728', \\\n     '' using 'mean_activation_extensors' title "
         "'extensors (EDC, EI)' lc rgb '#1f77b4'\n";
-    return "# Fig. 11\n# handexo paper: drawn from paper_summary.csv; redraw with gnuplot " + name +
+    return "# Fig. 11 as bars\n# handexo paper: drawn from paper_summary.csv; redraw with "
+           "gnuplot " +
+           name +
            ".gp\nset datafile separator ','\nset datafile columnheaders\nset grid y\n"
            "set key top left font ',9'\nset terminal pngcairo size 900,450 font 'sans,10' "
            "noenhanced\n"
            "set output " +
            quoted(name + ".png") + "\n" + body + svg(name, 900, 450) + body + "unset output\n";
+}
+
+// Fig. 11 as the paper draws it: for each case, the mean activation of the flexors and of the
+// extensors at each frame, into figures/fig11_activation.csv (time, CASE_flexors,
+// CASE_extensors, ...). A muscle is a flexor when its moment arm about the driven coordinate (the
+// timeseries' second column) is positive at the first frame, as the run summary groups them.
+// Returns the cases found.
+std::vector<std::string> writeGroupActivations(const std::string& dir,
+                                               const std::vector<std::string>& ids,
+                                               const std::string& path) {
+    std::vector<std::string> found, columns = {"time"};
+    std::vector<std::vector<double>> data;
+    for (const std::string& id : ids) {
+        const std::string file = dir + "/cases/" + id + "/timeseries.csv";
+        if (!std::filesystem::exists(file)) continue;
+        const Table t = readTable(file);
+        if (data.empty()) data.push_back(t.column("time"));
+        if (t.rowCount() != data.front().size()) continue;
+        const std::string driven = t.columns()[1];
+        std::vector<double> flexors(t.rowCount(), 0), extensors(t.rowCount(), 0);
+        int nf = 0, ne = 0;
+        for (const std::string& c : t.columns()) {
+            if (c.rfind("activation_", 0) != 0) continue;
+            const std::string muscle = c.substr(11);
+            const int arm = t.find("moment_arm_" + muscle + "_" + driven);
+            if (arm < 0 || t.at(0, arm) == 0) continue;
+            const bool flexor = t.at(0, arm) > 0;
+            (flexor ? nf : ne) += 1;
+            std::vector<double>& sum = flexor ? flexors : extensors;
+            for (std::size_t r = 0; r < t.rowCount(); ++r) sum[r] += t.column(c)[r];
+        }
+        for (std::size_t r = 0; r < t.rowCount(); ++r) {
+            flexors[r] = nf ? flexors[r] / nf : NAN;
+            extensors[r] = ne ? extensors[r] / ne : NAN;
+        }
+        columns.push_back(id + "_flexors");
+        columns.push_back(id + "_extensors");
+        data.push_back(flexors);
+        data.push_back(extensors);
+        found.push_back(id);
+    }
+    Table table(columns);
+    for (std::size_t r = 0; !data.empty() && r < data.front().size(); ++r) {
+        std::vector<double> row;
+        for (const auto& column : data) row.push_back(column[r]);
+        table.appendRow(row);
+    }
+    writeCsv(table, path);
+    return found;
 }
 
 // gnuplot on DIR/NAME.gp: "" when it drew, else the problem, named
@@ -166,6 +222,31 @@ std::vector<std::string> drawPaperFigures(const std::string& dir) {
                 line(std::string("m") + m + "_kp1", column, std::string("m = ") + m, i++, scale));
         return panel;
     };
+    // Fig. 11 as the paper draws it: the controllers of Fig. 10 and the passive mode
+    const std::vector<std::pair<std::string, std::string>> fig11Cases = {
+        {"passive", "passive"},
+        {"m0.01_kp0.1", "m = 0.01, kp = 0.1"},
+        {"m0.01_kp0.5", "m = 0.01, kp = 0.5"},
+        {"m0.01_kp1", "m = 0.01, kp = 1"},
+        {"m10_kp1", "m = 10, kp = 1"}};
+    std::vector<std::string> fig11Ids;
+    for (const auto& c : fig11Cases) fig11Ids.push_back(c.first);
+    const std::vector<std::string> drawn =
+        writeGroupActivations(dir, fig11Ids, figures + "/fig11_activation.csv");
+    Panel flexors{"flexors", "mean activation", {}}, extensors{"extensors", "mean activation", {}};
+    for (std::size_t i = 0; i < fig11Cases.size(); ++i) {
+        if (std::find(drawn.begin(), drawn.end(), fig11Cases[i].first) == drawn.end()) continue;
+        for (auto [panel, group] : {std::pair{&flexors, "_flexors"}, {&extensors, "_extensors"}}) {
+            Series s = line(fig11Cases[i].first, fig11Cases[i].first + group, fig11Cases[i].second,
+                            int(i));
+            s.file = "fig11_activation.csv";
+            panel->series.push_back(s);
+        }
+    }
+    const std::string fig11 = lineFigure(
+        "fig11",
+        "Fig. 11: mean muscle activation by control mode (left: flexors; right: extensors)",
+        {flexors, extensors}, 2);
     const std::vector<std::string> gains01 = {"0.1", "1", "2"},
                                    gains001 = {"0.1", "0.5", "1", "1.5"};
     std::vector<std::pair<std::string, std::string>> scripts = {
@@ -189,7 +270,8 @@ std::vector<std::string> drawPaperFigures(const std::string& dir) {
                              {kpSeries("0.01", gains001, "motor_torque", "motor torque (N m)", 1),
                               massSeries("motor_torque", "motor torque (N m)", 1)},
                              2)},
-        {"fig11", activationFigure("fig11")}};
+        {"fig11", fig11},
+        {"fig11_bars", activationFigure("fig11_bars")}};
     std::vector<std::string> problems;
     // gnuplot runs are independent processes: side by side
     std::vector<std::string> results(scripts.size());

@@ -97,6 +97,14 @@ void writePaperSummary(const std::vector<PaperCase>& cases, const std::string& p
     writeFileAtomically(path, summaryCsv({"case", "mode", "m", "c", "kp", "kd"}, rows, summaries));
 }
 
+const PaperCase* bestCalmCase(const std::vector<PaperCase>& cases, const std::string& key) {
+    const PaperCase* best = nullptr;
+    for (const auto& c : cases)
+        if (c.mode == "admittance" && !oscillates(c) && (!best || get(c, key) < get(*best, key)))
+            best = &c;
+    return best;
+}
+
 std::vector<PaperClaim> comparePaper(const std::vector<PaperCase>& cases) {
     const Finder f{cases};
     const PaperCase& passive = f.passive();
@@ -113,11 +121,7 @@ std::vector<PaperClaim> comparePaper(const std::vector<PaperCase>& cases) {
     // the best assistance among the admittance cases, both ways
     for (const auto& [key, what] : std::vector<std::pair<std::string, std::string>>{
              {"peak_ring_force_z", "over the cycle"}, {"peak_ring_force_z_closing", "closing"}}) {
-        const PaperCase* best = nullptr;
-        for (const auto& c : cases)
-            if (c.mode == "admittance" && !oscillates(c) &&
-                (!best || get(c, key) < get(*best, key)))
-                best = &c;
+        const PaperCase* best = bestCalmCase(cases, key);
         const PaperCase& paperBest = f.at(0.01, 1);
         const double ours = get(paperBest, key), base = get(passive, key);
         const double reduction = 100 * (1 - ours / base);

@@ -31,6 +31,10 @@ struct PaperCase {
 /// not run (its message) or a folder that cannot be read.
 std::vector<PaperCase> readPaperCases(const SweepPlan& plan, const std::string& dir);
 
+/// The admittance case that does not oscillate with the least summary value `key` (e.g.
+/// "peak_ring_force_z": the best assistance), or nullptr when every one oscillates.
+const PaperCase* bestCalmCase(const std::vector<PaperCase>& cases, const std::string& key);
+
 /// Writes `path` (CSV): `case`, `mode`, `m`, `c`, `kp`, `kd`, then every key of the cases'
 /// summary.json (nested keys joined by '.', sorted).
 void writePaperSummary(const std::vector<PaperCase>& cases, const std::string& path);
