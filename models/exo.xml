@@ -25,14 +25,22 @@
 <handexo version="1">
   <!-- Base, Table 1 [C]: 0.122 kg; MOI 6.62e-1, 8.39e-1, 6.94e-1 kg cm^2 about its centre of
        mass [C], taken at the base origin [E]. Welded to the back of the hand. -->
-  <Body name="exo_base" mass="0.122" inertia="6.62e-5 8.39e-5 6.94e-5 0 0 0"/>
+  <Body name="exo_base" mass="0.122" inertia="6.62e-5 8.39e-5 6.94e-5 0 0 0">
+    <!-- [E] drawn: the plate behind the gears (ulnar side) and the servo (XM430, 46.5 x 34 x
+         28.5 mm) over the back of the hand. The gears, rings and load cell are drawn by their
+         components (pitch-radius cylinders on the pin axes, tori, a small box). -->
+    <Geometry shape="box" location="0 -0.0040 -0.0040" size="0.0320 0.0030 0.0300" color="0.26 0.28 0.31"/>
+    <Geometry shape="box" location="-0.0080 -0.0225 0.0080" size="0.0465 0.0340 0.0285" color="0.10 0.10 0.11"/>
+  </Body>
   <WeldJoint name="exo_mount" parent="hand" child="exo_base"
              location_in_parent="-0.000733 0.003803 0.015262" orientation_in_parent_deg="0 0 -90"/>
 
   <!-- Motor (top) gear with the servo horn [E]: 5 g disc of 6 mm radius. The servo's rotor
        inertia reflected through its 353.5:1 gearbox is not modelled (the paper's passive mode
        shows only a small damping). -->
-  <Body name="motor_gear" mass="0.005" inertia="4.5e-8 9e-8 4.5e-8 0 0 0"/>
+  <Body name="motor_gear" mass="0.005" inertia="4.5e-8 9e-8 4.5e-8 0 0 0">
+    <Geometry shape="cylinder" from="0 0.0005 0" to="0 -0.0045 0" radius="0.0025" color="0.10 0.10 0.11"/>
+  </Body>
   <PinJoint name="motor_gear_pin" parent="exo_base" child="motor_gear" axis="0 -1 0"
             location_in_parent="-0.006 0 0" coordinate="motor_angle"
             range_min_deg="-90" range_max_deg="90"/>
@@ -40,7 +48,10 @@
   <!-- Index part with its gear and ring, Table 1 [C]: 29.5 g; MOI 6.11e-2, 5.56e-1, 5.58e-1
        kg cm^2. Frame origin on the gear axis; centre of mass midway to the ring [E]. -->
   <Body name="index_part" mass="0.0295" center_of_mass="0.0290 0.0050 -0.0030"
-        inertia="6.11e-6 5.56e-5 5.58e-5 0 0 0"/>
+        inertia="6.11e-6 5.56e-5 5.58e-5 0 0 0">
+    <!-- [E] drawn: the arm from the gear to the load cell over the ring -->
+    <Geometry shape="capsule" from="0.0030 0.0020 0" to="0.0560 0.0100 0.0095" radius="0.0025" color="0.26 0.28 0.31"/>
+  </Body>
   <PinJoint name="index_gear_pin" parent="exo_base" child="index_part" axis="0 -1 0"
             location_in_parent="0.006 0 0" coordinate="index_gear_angle"
             range_min_deg="-90" range_max_deg="90"/>
@@ -48,7 +59,9 @@
   <!-- Thumb part with its gear and ring, Table 1 [C]: 6.4 g; MOI 9.2e-3, 6.51e-2, 6.43e-2
        kg cm^2. Centre of mass midway to the thumb ring [E]. -->
   <Body name="thumb_part" mass="0.0064" center_of_mass="0.0062 0.0160 -0.0194"
-        inertia="9.2e-7 6.51e-6 6.43e-6 0 0 0"/>
+        inertia="9.2e-7 6.51e-6 6.43e-6 0 0 0">
+    <Geometry shape="capsule" from="0 0.0020 0" to="0.0106 0.0276 -0.0335" radius="0.0020" color="0.26 0.28 0.31"/>
+  </Body>
   <PinJoint name="thumb_gear_pin" parent="exo_base" child="thumb_part" axis="0 -1 0"
             location_in_parent="0.006 0 -0.012" coordinate="thumb_gear_angle"
             range_min_deg="-90" range_max_deg="90"/>

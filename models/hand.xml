@@ -22,12 +22,22 @@
      along -x of the hand (and of ground), g = (-9.80665, 0, 0) m/s^2. [E: the sign; the paper
      gives the axis only.] -->
 <handexo version="1">
+  <!-- SHAPES. Each bone is drawn (handexo view, handexo snapshot) as a capsule between its joint
+       centres, or to its tip marker [E: radii]; the shapes play no part in the dynamics. -->
   <Gravity name="gravity" acceleration="-9.80665 0 0"/>
 
   <!-- ==== hand: second metacarpal + forearm, welded to ground ================================
        Welded to ground, so its mass has no effect. [E] 20 g (MyoHand's secondmc placeholder,
        section 5) as a 65 mm x 5 mm rod along y (the mesh's y-extent, section 1.2). -->
-  <Body name="hand" mass="0.02" center_of_mass="0 0 0" inertia="7.2e-6 2.5e-7 7.2e-6 0 0 0"/>
+  <Body name="hand" mass="0.02" center_of_mass="0 0 0" inertia="7.2e-6 2.5e-7 7.2e-6 0 0 0">
+    <!-- [E] shapes, drawn only: the second metacarpal (its base to its head at the MCP), the
+         carpals collapsed into this body, the trapezium under the CMC, and the palm of the
+         other metacarpals as see-through soft tissue -->
+    <Geometry shape="capsule" from="-0.0010 0.0330 -0.0020" to="0.0030 -0.0240 0.0030" radius="0.0045" color="0.91 0.87 0.78"/>
+    <Geometry shape="ellipsoid" location="-0.0130 0.0480 -0.0080" radii="0.0220 0.0110 0.0090" color="0.91 0.87 0.78"/>
+    <Geometry shape="sphere" location="0.000608 0.033051 -0.015340" radius="0.0055" color="0.91 0.87 0.78"/>
+    <Geometry shape="ellipsoid" location="-0.0220 0.0050 -0.0040" radii="0.0300 0.0360 0.0110" color="0.90 0.72 0.62" opacity="0.45"/>
+  </Body>
   <WeldJoint name="hand_weld" parent="ground" child="hand"/>
 
   <!-- ==== index finger (section 1.1) ===========================================================
@@ -42,7 +52,9 @@
        mcp2_abduction (section 1.1) [C]; flexion 0..90 deg, abduction +-15 deg (Lee 0..1.5708,
        +-0.2618 rad). Positive abduction turns the finger radially. MCP->PIP 42.6 mm [D]. -->
   <Body name="proximal_phalanx" mass="0.0155" center_of_mass="0.00338 -0.01857 0.00330"
-        inertia="2.791e-06 7.816e-07 2.765e-06 3.786e-07 -6.565e-08 3.639e-07"/>
+        inertia="2.791e-06 7.816e-07 2.765e-06 3.786e-07 -6.565e-08 3.639e-07">
+    <Geometry shape="capsule" from="0 0 0" to="0.007517 -0.041273 0.007326" radius="0.0045" color="0.91 0.87 0.78"/>
+  </Body>
   <TwoAxisJoint name="mcp" parent="hand" child="proximal_phalanx"
                 location_in_parent="0.003501 -0.028243 0.003620"
                 first_axis="0.99750615 -0.03949601 0.05849401" first_coordinate="mcp_flexion"
@@ -53,7 +65,9 @@
   <!-- PIP centre (0.007517, -0.041273, 0.007326) in proxph2, axis pm2_flexion [C]; 0..90 deg.
        PIP->DIP 25.1 mm [D]. -->
   <Body name="middle_phalanx" mass="0.00679" center_of_mass="0.00150 -0.01120 0.00055"
-        inertia="4.771e-07 2.368e-07 4.531e-07 3.233e-08 -1.022e-08 9.468e-09"/>
+        inertia="4.771e-07 2.368e-07 4.531e-07 3.233e-08 -1.022e-08 9.468e-09">
+    <Geometry shape="capsule" from="0 0 0" to="0.003333 -0.024888 0.001220" radius="0.0040" color="0.91 0.87 0.78"/>
+  </Body>
   <PinJoint name="pip" parent="proximal_phalanx" child="middle_phalanx"
             location_in_parent="0.007517 -0.041273 0.007326"
             axis="0.96034492 0.04099800 -0.27578398" coordinate="pip_flexion"
@@ -63,7 +77,9 @@
        The distal segment runs from the DIP to MyoHand's fingertip site IFtip (0.002, -0.018, 0)
        [C, S2], 18.1 mm. -->
   <Body name="distal_phalanx" mass="0.00391" center_of_mass="0.00090 -0.00810 0"
-        inertia="1.882e-07 1.05e-07 1.707e-07 9.361e-09 -3.689e-09 -4.099e-10"/>
+        inertia="1.882e-07 1.05e-07 1.707e-07 9.361e-09 -3.689e-09 -4.099e-10">
+    <Geometry shape="capsule" from="0 0 0" to="0.002 -0.018 0" radius="0.0035" color="0.91 0.87 0.78"/>
+  </Body>
   <PinJoint name="dip" parent="middle_phalanx" child="distal_phalanx"
             location_in_parent="0.003333 -0.024888 0.001220"
             axis="0.97897731 0.07690602 -0.18891506" coordinate="dip_flexion"
@@ -98,7 +114,9 @@
   <!-- CMC1b at (0.0072, -0.0054, -0.0025) from CMC1a [C]; cmc_abduction, Lee axis and range
        +-25 deg (0.4363 rad) [C]. First metacarpal CMC1b->MCP 35.9 mm [D]. -->
   <Body name="thumb_metacarpal" mass="0.016" center_of_mass="0.0078 -0.0147 -0.006"
-        inertia="1.2e-6 7.1e-7 1.3e-6 4.7e-7 2.5e-7 -4.1e-7"/>
+        inertia="1.2e-6 7.1e-7 1.3e-6 4.7e-7 2.5e-7 -4.1e-7">
+    <Geometry shape="capsule" from="0 0 0" to="0.0165 -0.0292 -0.0127" radius="0.0048" color="0.91 0.87 0.78"/>
+  </Body>
   <PinJoint name="cmc_b" parent="thumb_cmc_link" child="thumb_metacarpal"
             location_in_parent="0.0072 -0.0054 -0.0025"
             axis="0.49555701 0.73173602 0.46795901" coordinate="cmc_abduction"
@@ -112,7 +130,9 @@
        (axial 2.53e-7, transverse 7.64e-7 kg m^2), its axis along MCP->IP; MyoHand's mass and
        centre of mass are kept. -->
   <Body name="thumb_proximal" mass="0.0079" center_of_mass="0.0096 -0.0163 -0.0063"
-        inertia="6.607e-07 4.101e-07 7.104e-07 1.914e-07 7.464e-08 -1.381e-07"/>
+        inertia="6.607e-07 4.101e-07 7.104e-07 1.914e-07 7.464e-08 -1.381e-07">
+    <Geometry shape="capsule" from="0 0 0" to="0.0140 -0.0259 -0.0101" radius="0.0042" color="0.91 0.87 0.78"/>
+  </Body>
   <PinJoint name="thumb_mcp" parent="thumb_metacarpal" child="thumb_proximal"
             location_in_parent="0.0165 -0.0292 -0.0127"
             axis="0.08429500 0.20348799 -0.97544195" coordinate="thumb_mcp_flexion"
@@ -121,7 +141,9 @@
   <!-- thumb IP at (0.0140, -0.0259, -0.0101) in proximal_thumb [C]; -(Lee ip_flexion axis); Lee
        range -75..25 deg becomes -25..75 deg. -->
   <Body name="thumb_distal" mass="0.003" center_of_mass="0.0056 -0.0104 -0.0044"
-        inertia="5e-8 3e-8 5e-8 1e-8 1e-8 -1e-8"/>
+        inertia="5e-8 3e-8 5e-8 1e-8 1e-8 -1e-8">
+    <Geometry shape="capsule" from="0 0 0" to="0.0081 -0.0150 -0.0058" radius="0.0036" color="0.91 0.87 0.78"/>
+  </Body>
   <PinJoint name="thumb_ip" parent="thumb_proximal" child="thumb_distal"
             location_in_parent="0.0140 -0.0259 -0.0101"
             axis="0.05010201 0.47962306 -0.87604310" coordinate="thumb_ip_flexion"
