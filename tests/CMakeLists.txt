@@ -33,7 +33,7 @@ endfunction()
 handexo_add_test_suite(base SIMBODY handexo::core)
 handexo_add_test_suite(core SIMBODY handexo::core)
 handexo_add_test_suite(signal handexo::signal)
-foreach(library muscles devices controllers studies paper)
+foreach(library muscles devices controllers studies viewer paper)
     if(TARGET handexo_${library})
         handexo_add_test_suite(${library} SIMBODY handexo::${library})
     endif()
@@ -42,4 +42,16 @@ endforeach()
 handexo_add_test_suite(apps SIMBODY handexo::core)
 if(TARGET handexo_apps_tests)
     add_dependencies(handexo_apps_tests handexo)
+endif()
+
+# the viewer page: its own tests under node, and the page in headless Chromium (skipped, with the
+# reason printed, where Chromium is not installed)
+if(TARGET handexo_viewer_page)
+    set(page_tests colormaps.test.mjs colors.test.mjs params.test.mjs pose.test.mjs)
+    add_test(NAME viewer_page COMMAND ${HANDEXO_NODE} --test ${page_tests}
+        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/viewer/test)
+    add_test(NAME viewer_browser COMMAND ${HANDEXO_NODE} browser.test.mjs
+        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/viewer/test)
+    set_tests_properties(viewer_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
+        ENVIRONMENT "HANDEXO_EXE=$<TARGET_FILE:handexo>;HANDEXO_MODELS_DIR=${PROJECT_SOURCE_DIR}/models;HANDEXO_TEST_DIR=${CMAKE_CURRENT_BINARY_DIR}/viewer_browser")
 endif()

@@ -25,9 +25,23 @@ TEST(PaperCommand, WritesTheTableTheComparisonAndTheFigures) {
           "m = 0.01, kp = 1: reduction from passive", "m = 0.1, kp = 2 oscillates",
           "m = 10: peak ring force above passive"})
         EXPECT_NE(comparison.find(claim), std::string::npos) << claim;
-    for (const char* fig : {"fig7", "fig8", "fig9", "fig10", "fig11"})
+    for (const char* fig : {"fig7", "fig8", "fig9", "fig10", "fig11", "fig11_bars"})
         for (const char* ext : {".gp", ".png", ".svg"}) {
             const fs::path f = dir / "out/figures" / (std::string(fig) + ext);
             EXPECT_TRUE(fs::exists(f) && fs::file_size(f) > 100) << f;
         }
+    // Fig. 11 as the paper draws it: a curve per case and muscle group
+    const std::string fig11 = readText(dir / "out/figures/fig11_activation.csv");
+    EXPECT_EQ(fig11.rfind("time,passive_flexors,passive_extensors,m0.01_kp0.1_flexors,", 0), 0u)
+        << fig11.substr(0, 200);
+    // the pictures, drawn by headless Chromium where it is installed (else the command says why)
+    for (const char* fig : {"fig2b.png", "fig12.png"}) {
+        const fs::path f = dir / "out/figures" / fig;
+        if (r.err.find("headless Chromium is not installed") != std::string::npos)
+            EXPECT_FALSE(fs::exists(f));
+        else
+            EXPECT_TRUE(fs::exists(f) && fs::file_size(f) > 10000) << f << "\n" << r.err;
+    }
+    for (const char* f : {"states.csv", "model.xml"})
+        EXPECT_TRUE(fs::exists(dir / "out/cases/passive" / f)) << f;
 }

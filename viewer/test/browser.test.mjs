@@ -56,8 +56,10 @@ test('the scene holds what the model holds', () => {
     const c = single.counts;
     assert.equal(c.bodies, model.bodies.length);
     assert.equal(c.muscles, model.muscles.length);
-    const segments = model.muscles.reduce((n, m) => n + m.path_points.length - 1, 0);
-    assert.equal(c.muscleSegments, segments);
+    // a tube segment between each two path points of each muscle, as the run's model file has them
+    const xml = readFileSync(join(run, 'model.xml'), 'utf8');
+    const points = (xml.match(/<PathPoint /g) || []).length;
+    assert.equal(c.muscleSegments, points - model.muscles.length);
     assert.equal(c.rings, model.forces.filter((f) => f.type === 'RingBushing').length);
 });
 
@@ -82,6 +84,12 @@ test('frames 0 and 750 differ', () => {
     for (let y = 0; y < a.height; ++y)
         for (let x = 0; x < a.width; ++x) if (a.pixel(x, y).some((v, i) => v !== b.pixel(x, y)[i])) ++differing;
     assert.ok(differing > 1000, `${differing} pixels differ`);
+});
+
+test('a frame sequence is also an MP4 where ffmpeg is installed', (t) => {
+    if (spawnSync('which', ['ffmpeg']).status !== 0) return t.skip('ffmpeg is not installed');
+    const mp4 = readFileSync(join(dir, 'seq/frames.mp4'));
+    assert.equal(mp4.toString('latin1', 4, 8), 'ftyp');
 });
 
 test('two snapshots of one frame are byte-identical', () => {
