@@ -38,7 +38,6 @@ if(HANDEXO_NODE AND HANDEXO_NPM)
         COMMENT "esbuild: the viewer page template")
     add_custom_target(handexo_viewer_page ALL DEPENDS ${HANDEXO_VIEWER_PAGE})
     install(FILES ${HANDEXO_VIEWER_PAGE} DESTINATION ${CMAKE_INSTALL_DATADIR}/handexo/viewer)
-    set(HANDEXO_HAVE_VIEWER_PAGE ON PARENT_SCOPE)
 else()
     message(STATUS "handexo: Node.js or npm not found; the viewer page is not built "
                    "(apt-get install nodejs npm)")

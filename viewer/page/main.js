@@ -47,11 +47,15 @@ function start() {
             const loadMs = performance.now();
             const result = settings.capture === 'grid' ? captureGrid(viewer, settings) : captureSequence(viewer, settings);
             const gl = viewer.renderer.getContext();
+            const debug = gl.getExtension('WEBGL_debug_renderer_info');
             report({
                 version: DATA_VERSION,
                 ...result,
                 counts: viewer.model.counts(),
-                webgl: { version: gl.getParameter(gl.VERSION), renderer: gl.getParameter(gl.RENDERER) },
+                webgl: {
+                    version: gl.getParameter(gl.VERSION),
+                    renderer: gl.getParameter(debug ? debug.UNMASKED_RENDERER_WEBGL : gl.RENDERER),
+                },
                 timing: { loadMs, captureMs: performance.now() - loadMs },
             });
         } catch (e) {

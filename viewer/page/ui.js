@@ -173,6 +173,17 @@ export class LivePage {
         this.plot.setFrame(this.frame);
     }
 
+    /** Draws `count` consecutive frames back to back, each finished (gl.finish): ms a frame. */
+    measureDraw(count) {
+        const gl = this.viewer.renderer.getContext();
+        const start = performance.now();
+        for (let k = 0; k < count; ++k) {
+            this.setFrame(k % this.frames());
+            gl.finish();
+        }
+        return (performance.now() - start) / count;
+    }
+
     /** Plays for `seconds` of wall time from frame 0 and counts the frames drawn (benchmarks). */
     measurePlayback(seconds) {
         return new Promise((resolve) => {
