@@ -15,12 +15,22 @@ HANDEXO_PACKAGES=(
 )
 # and what scripts/test needs beyond them: Open MPI for the MPI build of handexo sweep
 HANDEXO_TEST_PACKAGES=(libopenmpi-dev openmpi-bin)
+# the viewer: Node.js and npm build its page (three.js and esbuild by `npm ci` from
+# viewer/package-lock.json), headless Chromium draws the pictures (handexo snapshot, the paper's
+# Figs. 2b and 12) and runs the browser tests
+HANDEXO_VIEWER_PACKAGES=(nodejs npm chromium)
+
+# a package counts as present when its program is, whoever installed it (a nodejs from another
+# source brings its own npm and conflicts with Debian's)
+declare -A HANDEXO_PACKAGE_PROGRAM=([nodejs]=node [npm]=npm [chromium]=chromium)
 
 say() { printf '\033[1m==> %s\033[0m\n' "$*" >&2; }
 
 install_packages() {
     local missing=()
     for p in "${HANDEXO_PACKAGES[@]}"; do
+        local program=${HANDEXO_PACKAGE_PROGRAM[$p]:-}
+        [ -n "$program" ] && command -v "$program" >/dev/null && continue
         dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
     done
     if [ ${#missing[@]} -eq 0 ]; then
