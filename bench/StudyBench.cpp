@@ -11,6 +11,7 @@
 #include "handexo/base/XmlModel.h"
 #include "handexo/core/Model.h"
 #include "handexo/studies/HybridStudy.h"
+#include "handexo/studies/StateRecorder.h"
 #include "handexo/studies/StudyTypes.h"
 
 using namespace handexo;
@@ -50,7 +51,25 @@ void AdmittanceRun(benchmark::State& state) {
     runStudy(state, "paper_admittance.xml");
 }
 
+// what recording the states (states.csv, for the viewer) adds to a run: a row a frame, 1501 frames
+void RecordStates(benchmark::State& state) {
+    Registry registry;
+    registerAllTypes(registry);
+    Model model(
+        readModelFile(std::string(HANDEXO_MODELS_DIR) + "/studies/paper_passive.xml", registry),
+        registry);
+    const StateRecorder recorder(model);
+    const SimTK::State& s = model.initialState();
+    for (auto _ : state) {
+        Table table = recorder.makeTable();
+        table.reserve(1501);
+        for (int frame = 0; frame < 1501; ++frame) recorder.record(s, table);
+        benchmark::DoNotOptimize(table);
+    }
+}
+
 }  // namespace
 
+BENCHMARK(RecordStates)->Unit(benchmark::kMicrosecond);
 BENCHMARK(PassiveRun)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(AdmittanceRun)->Unit(benchmark::kMillisecond)->Iterations(1);

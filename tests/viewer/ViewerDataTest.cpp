@@ -118,8 +118,9 @@ TEST(ViewerData, MusclePointsGiveTheRunsPathLengths) {
             };
             double length = 0;
             for (int k = 1; k < n; ++k) length += (point(k) - point(k - 1)).norm();
-            const double own =
-                r.model->findComponentAs<HillMuscle>(m["name"].get<std::string>())->bindPath(*r.model).calcLength(s);
+            const double own = r.model->findComponentAs<HillMuscle>(m["name"].get<std::string>())
+                                   ->bindPath(*r.model)
+                                   .calcLength(s);
             EXPECT_LT(std::abs(length - own), 1e-9) << m["name"] << " at frame " << frame;
             offset += n;
         }
@@ -179,4 +180,22 @@ TEST(ViewerData, AModelFileIsDrawnAtRestInOneFrame) {
     EXPECT_EQ(d["runs"][0]["frames"], 1);
     EXPECT_EQ(d["runs"][0]["label"], "hand_exo");
     EXPECT_TRUE(d["runs"][0]["activation"].empty());
+}
+
+TEST(ViewerData, MeshesAreEmbeddedInMetres) {
+    test::writeTempFile(
+        "handexo_viewer_mesh", "meshes/tet.obj",
+        "v 0 0 0\nv 40 0 0\nv 0 40 0\nv 0 0 40\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
+    const std::string model = test::writeTempFile(
+        "handexo_viewer_mesh", "model.xml",
+        test::modelXml(
+            "<Body name=\"bob\" mass=\"1\" inertia=\"1e-3 1e-3 1e-3 0 0 0\">\n"
+            "  <Geometry shape=\"mesh\" file=\"meshes/tet.obj\" scale=\"0.001 0.002 "
+            "0.001\"/>\n</Body>\n"
+            "<PinJoint name=\"swing\" parent=\"ground\" child=\"bob\" axis=\"0 0 1\"/>"));
+    const nlohmann::json d = makeViewerData({model}, {}, test::viewerRegistry());
+    const auto& mesh = d["model"]["shapes"][0]["mesh"];
+    EXPECT_EQ(mesh["indices"], (std::vector<int>{0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3}));
+    EXPECT_EQ(mesh["positions"],
+              (std::vector<double>{0, 0, 0, 0.04, 0, 0, 0, 0.08, 0, 0, 0, 0.04}));
 }

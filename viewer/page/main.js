@@ -65,6 +65,7 @@ function start() {
     }
     try {
         const data = readData();
+        performance.mark('handexo: data read');
         const page = new LivePage(data, settings);
         window.handexoViewer = { page, loadMs: performance.now(), counts: page.viewer.model.counts() };
     } catch (e) {

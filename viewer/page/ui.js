@@ -32,6 +32,7 @@ export class LivePage {
         };
         document.body.style.background = this.s.background;
         this.viewer = new Viewer(data, { canvas: this.el.gl, pixelRatio: window.devicePixelRatio || 1, background: this.s.background, range: this.s.range });
+        performance.mark('handexo: scene built');
         this.controls = new OrbitControls(this.viewer.camera, this.el.overlay);
         this.controls.addEventListener('change', () => this.draw());
         this.plot = new Plot(this.el.plot);
@@ -43,7 +44,9 @@ export class LivePage {
         this.playing = false;
         this.wire();
         this.layout();
+        performance.mark('handexo: laid out');
         this.setCamera(this.s.camera);
+        performance.mark('handexo: first frame drawn');
         window.addEventListener('resize', () => this.layout());
         if (this.s.play) this.togglePlay();
     }
