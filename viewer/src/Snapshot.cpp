@@ -26,27 +26,32 @@ std::string readText(const std::string& path) {
     return s.str();
 }
 
-// a file URL for an absolute path, with what a URL cannot hold percent-encoded
-std::string fileUrl(const std::string& path) {
+// `text` with every byte but letters, digits and those of `keep` percent-encoded
+std::string percentEncoded(const std::string& text, const std::string& keep) {
     static const char* hex = "0123456789ABCDEF";
-    std::string url = "file://";
-    for (unsigned char c : fs::absolute(path).lexically_normal().string()) {
-        if (std::isalnum(c) || std::string("/-._~").find(char(c)) != std::string::npos) {
-            url += char(c);
+    std::string e;
+    for (unsigned char c : text) {
+        if (std::isalnum(c) || keep.find(char(c)) != std::string::npos) {
+            e += char(c);
         } else {
-            url += '%';
-            url += hex[c >> 4];
-            url += hex[c & 15];
+            e += '%';
+            e += hex[c >> 4];
+            e += hex[c & 15];
         }
     }
-    return url;
+    return e;
 }
 
-// a fresh folder of our own under the system's temporary folder
+// a file URL for an absolute path
+std::string fileUrl(const std::string& path) {
+    return "file://" + percentEncoded(fs::absolute(path).lexically_normal().string(), "/-._~");
+}
+
+// a fresh folder of our own under the system's temporary folder, removed with this
 struct ScratchDir {
     fs::path path;
-    ScratchDir() {
-        std::string t = (fs::temp_directory_path() / "handexo-chromium-XXXXXX").string();
+    explicit ScratchDir(const std::string& prefix) {
+        std::string t = (fs::temp_directory_path() / (prefix + "-XXXXXX")).string();
         if (!mkdtemp(t.data())) throw std::runtime_error("cannot make a temporary folder " + t);
         path = t;
     }
@@ -54,6 +59,8 @@ struct ScratchDir {
         std::error_code ec;
         fs::remove_all(path, ec);
     }
+    ScratchDir(const ScratchDir&) = delete;
+    ScratchDir& operator=(const ScratchDir&) = delete;
 };
 
 std::string joined(const std::vector<std::string>& items, const std::string& separator) {
@@ -77,24 +84,16 @@ void writePng(const std::string& dataUrl, const std::string& path) {
 
 }  // namespace
 
-TemporaryPage::TemporaryPage(const nlohmann::json& data) {
-    std::string t = (fs::temp_directory_path() / "handexo-page-XXXXXX").string();
-    if (!mkdtemp(t.data())) throw std::runtime_error("cannot make a temporary folder " + t);
-    m_folder = t;
-    m_path = (fs::path(t) / "view.html").string();
-    try {
-        writeViewerPage(data, m_path);
-    } catch (...) {
-        std::error_code ec;
-        fs::remove_all(m_folder, ec);
-        throw;
-    }
+struct TemporaryPage::Folder : ScratchDir {
+    Folder() : ScratchDir("handexo-page") {}
+};
+
+TemporaryPage::TemporaryPage(const nlohmann::json& data) : m_folder(std::make_unique<Folder>()) {
+    m_path = (m_folder->path / "view.html").string();
+    writeViewerPage(data, m_path);
 }
 
-TemporaryPage::~TemporaryPage() {
-    std::error_code ec;
-    fs::remove_all(m_folder, ec);
-}
+TemporaryPage::~TemporaryPage() = default;
 
 std::string findChromium() {
     if (const char* env = std::getenv("HANDEXO_CHROMIUM"); env && *env)
@@ -155,7 +154,7 @@ nlohmann::json capturePage(const std::string& pagePath, const std::string& param
                            int height) {
     const std::string chromium = requireChromium();
     if (!fs::exists(pagePath)) throw InputError(pagePath + ": no such page");
-    const ScratchDir scratch;
+    const ScratchDir scratch("handexo-chromium");
     const std::string out = (scratch.path / "dom.html").string(),
                       err = (scratch.path / "chromium.log").string();
     const std::vector<std::string> argv = {
@@ -208,20 +207,7 @@ nlohmann::json capturePage(const std::string& pagePath, const std::string& param
 
 std::string viewParameters(const SnapshotView& v) {
     // a value percent-encoded but for what a query value may hold as it is
-    auto encoded = [](const std::string& text) {
-        static const char* hex = "0123456789ABCDEF";
-        std::string e;
-        for (unsigned char c : text) {
-            if (std::isalnum(c) || std::string("-._~,").find(char(c)) != std::string::npos) {
-                e += char(c);
-            } else {
-                e += '%';
-                e += hex[c >> 4];
-                e += hex[c & 15];
-            }
-        }
-        return e;
-    };
+    auto encoded = [](const std::string& text) { return percentEncoded(text, "-._~,"); };
     std::string titles;
     for (std::size_t i = 0; i < v.titles.size(); ++i) titles += (i ? "|" : "") + v.titles[i];
     return "camera=" + encoded(v.camera) + "&colormap=" + encoded(v.colormap) +

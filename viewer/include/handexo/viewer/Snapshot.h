@@ -11,6 +11,7 @@
 /// `chromium --dump-dom` prints. One Chromium start (about 5 s here) renders up to
 /// kFramesPerChromium images, so a sequence of 151 frames costs four starts, not 151.
 
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -40,7 +41,9 @@ public:
     const std::string& path() const { return m_path; }
 
 private:
-    std::string m_folder, m_path;
+    struct Folder;
+    std::unique_ptr<Folder> m_folder;
+    std::string m_path;
 };
 
 /// Images a sequence renders per Chromium start.
