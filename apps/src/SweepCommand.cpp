@@ -105,7 +105,7 @@ void addSweepCommand(CLI::App& app) {
     struct Options {
         std::string sweep, out, shard;
         int jobs = 0;
-        bool retry = false, sto = false, quiet = false;
+        bool retry = false, sto = false, states = false, quiet = false;
     };
     auto o = std::make_shared<Options>();
     cmd->add_option("SWEEP", o->sweep, "sweep file (.xml)")->required();
@@ -115,6 +115,8 @@ void addSweepCommand(CLI::App& app) {
     cmd->add_option("--shard", o->shard, "run only part K of N of the cases (K/N, 1-based)");
     cmd->add_flag("--retry-failed", o->retry, "rerun cases recorded as failed");
     cmd->add_flag("--sto", o->sto, "also write each case's timeseries.sto");
+    cmd->add_flag("--states", o->states,
+                  "also write each case's states.csv and model.xml (handexo view DIR/cases/ID)");
     cmd->add_flag("--quiet", o->quiet, "no progress bar");
     cmd->callback([o] {
         const Ranks ranks;
@@ -122,6 +124,7 @@ void addSweepCommand(CLI::App& app) {
         options.jobs = o->jobs;
         options.retryFailed = o->retry;
         options.writeSto = o->sto;
+        options.writeStates = o->states;
         if (!o->shard.empty()) std::tie(options.shard, options.shards) = parseShard(o->shard);
         if (ranks.size > 1) {
             if (!o->shard.empty()) throw InputError("--shard cannot be combined with mpirun");

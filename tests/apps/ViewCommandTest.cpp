@@ -81,3 +81,28 @@ TEST(ViewCommand, MissingToolsSayWhatToInstall) {
     EXPECT_EQ(code, 2);
     EXPECT_FALSE(fs::exists(dir / "r"));  // refused before the run
 }
+
+TEST(ViewCommand, ASweepWithStatesCanBeViewedCaseByCase) {
+    const fs::path dir = testScratch("handexo_view_cli");
+    const fs::path sweep = dir / "sweep.xml";
+    std::ofstream(sweep) << "<handexo version=\"1\">\n<Sweep name=\"v\" study=\""
+                         << modelFile("studies/paper_admittance.xml") << "\">\n"
+                         << "<Set parameter=\"study.duration\" value=\"0.05\"/>\n"
+                         << "<Case name=\"soft\" set=\"controller.kp=0.5\"/>\n"
+                         << "<Case name=\"plain\"/>\n</Sweep>\n</handexo>\n";
+    CommandResult r =
+        runHandexo("sweep " + sweep.string() + " --out " + (dir / "s").string() + " --quiet", dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "s/cases/soft/states.csv"));  // not unless asked
+    r = runHandexo(
+        "sweep " + sweep.string() + " --out " + (dir / "t").string() + " --states --quiet", dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    // the case's own model: its setting (held in the State when it ran) is in its model.xml
+    EXPECT_NE(readText(dir / "t/cases/soft/model.xml").find("kp=\"0.5\""), std::string::npos);
+    EXPECT_EQ(readText(dir / "t/cases/plain/model.xml").find("kp=\"0.5\""), std::string::npos);
+    r = runHandexo("view " + (dir / "t/cases/soft").string() + " " +
+                       (dir / "t/cases/plain").string() + " --out " + (dir / "v.html").string(),
+                   dir);
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(readText(dir / "v.html").find("\"label\":\"plain\""), std::string::npos);
+}

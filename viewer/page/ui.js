@@ -4,7 +4,7 @@
 
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { drawColorBar, drawForceScale, drawFrameInfo, inkFor } from './overlay.js';
-import { CAMERAS, QUANTITIES, selectedFrame } from './params.js';
+import { CAMERAS, QUANTITIES, nearestFrame, selectedFrame } from './params.js';
 import { COLORMAPS } from './colormaps.js';
 import { Plot } from './plot.js';
 import { Viewer } from './viewer.js';
@@ -118,12 +118,12 @@ export class LivePage {
         this.draw();
     }
 
+    /** Run `r` at the frame nearest to the time shown. */
     setRun(r) {
         const t = this.data.runs[this.run].time[this.frame];
         this.run = r;
-        this.frame = Math.min(this.frames() - 1, this.frame);
+        this.frame = nearestFrame(this.data.runs[r].time, t);
         this.layout();
-        this.setFrame(this.frame, t);
     }
 
     setFrame(f) {
