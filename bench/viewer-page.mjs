@@ -3,8 +3,10 @@
 // first frame drawn) and its frame rate while playing (requestAnimationFrame, as a user plays
 // it), and the cost of one frame drawn back to back. Talks to Chromium over its DevTools pipe.
 // Headless Chromium has no display to pace its frames: with its default vsync emulation even an
-// empty page gets about 7 frames a second here, so vsync and the frame-rate limit are off and the
-// rate is what the page can draw (a browser on a display caps it at the display's rate).
+// empty page gets about 7 frames a second here. HANDEXO_BENCH_UNTHROTTLED=1 turns vsync and the
+// frame-rate limit off, so that the rate is what the page can draw (a browser on a display caps
+// it at the display's rate); the compositor then spins and slows the page's loading, so measure
+// the load time without it.
 // Usage: node bench/viewer-page.mjs PAGE.html [SECONDS [URL_PARAMETERS]]  (PAGE: handexo view RUN_DIR)
 import { spawn } from 'node:child_process';
 import { rmSync } from 'node:fs';
@@ -22,7 +24,8 @@ const url = pathToFileURL(resolve(page)).href + (parameters ? `?${parameters}` :
 // renderer of its own started first)
 const browser = spawn(chromium, ['--headless=new', '--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
     '--hide-scrollbars', '--no-first-run', '--window-size=1280,900', `--user-data-dir=/tmp/handexo-bench-${process.pid}`,
-    '--disable-gpu-vsync', '--disable-frame-rate-limit', '--remote-debugging-pipe', url], { stdio: ['ignore', 'ignore', 'ignore', 'pipe', 'pipe'] });
+    ...(process.env.HANDEXO_BENCH_UNTHROTTLED === '1' ? ['--disable-gpu-vsync', '--disable-frame-rate-limit'] : []),
+    '--remote-debugging-pipe', url], { stdio: ['ignore', 'ignore', 'ignore', 'pipe', 'pipe'] });
 const profile = `/tmp/handexo-bench-${process.pid}`;
 
 let id = 0, buffer = '';
