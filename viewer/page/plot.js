@@ -57,7 +57,11 @@ export class Plot {
         this.height = height;
         this.ratio = ratio;
         this.panels = plotPanels(run, muscles);
-        const ctx = this.canvas.getContext('2d');
+        // the curves go onto a canvas of their own, copied under each cursor (no pixel read-back)
+        this.background = document.createElement('canvas');
+        this.background.width = this.canvas.width;
+        this.background.height = this.canvas.height;
+        const ctx = this.background.getContext('2d');
         ctx.setTransform(ratio, 0, 0, ratio, 0, 0);
         ctx.fillStyle = '#fff';
         ctx.fillRect(0, 0, width, height);
@@ -106,14 +110,15 @@ export class Plot {
                 ctx.fillText(s.name, x1 - 2, top + 3 + 12 * i);
             });
         });
-        this.background = ctx.getImageData(0, 0, this.canvas.width, this.canvas.height);
+        this.setFrame(0);
     }
 
     /** The cursor at `frame`. */
     setFrame(frame) {
         if (!this.background) return;
         const ctx = this.canvas.getContext('2d');
-        ctx.putImageData(this.background, 0, 0);
+        ctx.setTransform(1, 0, 0, 1, 0, 0);
+        ctx.drawImage(this.background, 0, 0);
         ctx.setTransform(this.ratio, 0, 0, this.ratio, 0, 0);
         ctx.strokeStyle = '#000';
         ctx.lineWidth = 1;
