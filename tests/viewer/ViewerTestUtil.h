@@ -1,6 +1,8 @@
 #pragma once
 // Helpers shared by the viewer tests: a short passive run written as `handexo run` writes it.
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -29,7 +31,16 @@ inline const Registry& viewerRegistry() {
 struct PassiveRun {
     std::unique_ptr<Model> model;
     StudyRun run;
-    std::string dir;
+    std::string dir;  ///< of this process (ctest runs each test in a process of its own)
+    PassiveRun() = default;
+    PassiveRun(PassiveRun&& other) noexcept
+        : model(std::move(other.model)), run(std::move(other.run)), dir(std::move(other.dir)) {
+        other.dir.clear();  // the folder goes with this one
+    }
+    ~PassiveRun() {
+        std::error_code ec;
+        if (!dir.empty()) std::filesystem::remove_all(std::filesystem::path(dir).parent_path(), ec);
+    }
 };
 
 inline const PassiveRun& passiveRun() {
@@ -40,8 +51,9 @@ inline const PassiveRun& passiveRun() {
         setAttribute(viewerRegistry(), *spec.upd("study"), "duration", "0.4");
         p.model = std::make_unique<Model>(std::move(spec), viewerRegistry());
         p.run = HybridStudy(*p.model).run(p.model->initialState());
-        p.dir =
-            (std::filesystem::temp_directory_path() / "handexo_viewer_tests" / "passive").string();
+        p.dir = (std::filesystem::temp_directory_path() / "handexo_viewer_tests" /
+                 std::to_string(getpid()) / "passive")
+                    .string();
         std::filesystem::remove_all(p.dir);
         RunFileOptions files;
         files.sto = false;
