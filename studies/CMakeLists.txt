@@ -16,6 +16,7 @@ handexo_add_library(NAME studies SIMBODY_PCH
         src/RunFiles.cpp
         src/RunParameters.cpp
         src/RunSummary.cpp
+        src/StateRecorder.cpp
         src/StudyIntegrator.cpp
         src/StudyRunner.cpp
         src/StudySettings.cpp

@@ -24,7 +24,11 @@ double frameTime(int frame, double interval) {
 }  // namespace
 
 StudyRunner::StudyRunner(const StudyParts& parts, const SimTK::State& initial)
-    : m_parts(parts), m_started(Clock::now()), m_lap(m_started), m_lastProgress(m_started) {
+    : m_parts(parts),
+      m_started(Clock::now()),
+      m_lap(m_started),
+      m_lastProgress(m_started),
+      m_stateRecorder(*parts.model) {
     const Model& model = *parts.model;
     const StudySettingsSpec& s = parts.study;
     m_frames = int(std::floor(s.duration / s.report_interval + 1e-9)) + 1;
@@ -36,6 +40,8 @@ StudyRunner::StudyRunner(const StudyParts& parts, const SimTK::State& initial)
     startAnalyses(m_initial);
     m_table = Table(m_recorder->columns());
     m_table.reserve(m_recorder->rowsFor(m_frames));
+    m_states = m_stateRecorder.makeTable();
+    m_states.reserve(m_recorder->rowsFor(m_frames));
     m_integrator = makeStudyIntegrator(model.system(), s);
     // the time stepper handles the events (a sampled controller's loop) between frames
     m_stepper = std::make_unique<SimTK::TimeStepper>(model.system(), *m_integrator);
@@ -134,7 +140,10 @@ void StudyRunner::analyze() {
 }
 
 void StudyRunner::record() {
-    if (m_recorder->records(m_frame)) m_recorder->record(state(), m_analysisRow, m_table);
+    if (m_recorder->records(m_frame)) {
+        m_recorder->record(state(), m_analysisRow, m_table);
+        m_stateRecorder.record(state(), m_states);
+    }
     lap(Record);
 }
 
@@ -161,6 +170,7 @@ StudyRun StudyRunner::finish() {
     StudyRun run;
     for (const auto& a : m_analyses) a->finish(run.summary);
     run.table = std::move(m_table);
+    run.states = std::move(m_states);
     run.summary["wall_time_s"] = std::chrono::duration<double>(Clock::now() - m_started).count();
     nlohmann::json& timing = run.summary["timing"];
     timing = {{"advance_s", m_seconds[Advance]},

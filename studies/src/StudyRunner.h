@@ -12,6 +12,7 @@
 #include "StudyParts.h"
 #include "handexo/muscles/HillMuscle.h"
 #include "handexo/studies/HybridStudy.h"
+#include "handexo/studies/StateRecorder.h"
 
 namespace handexo {
 
@@ -68,7 +69,8 @@ private:
     std::vector<FrameAnalysis*> m_analysisView;
     std::vector<std::size_t> m_analysisOffsets;
     std::unique_ptr<Recorder> m_recorder;
-    Table m_table;
+    StateRecorder m_stateRecorder;  // the recorded frames' states (for the viewer)
+    Table m_table, m_states;
     SimTK::State m_initial;
 
     // this frame

@@ -43,10 +43,13 @@ class Model;
 class ModelSpec;
 struct StudyParts;
 
-/// A finished run: the table (one row per recorded frame) and its summary.
+/// A finished run: the table (one row per recorded frame), its summary, and the state of every
+/// recorded frame (StateRecorder.h: time, q and u of the independent coordinates; what the
+/// viewer replays).
 struct StudyRun {
     Table table;
     nlohmann::json summary;
+    Table states;
 };
 
 class HybridStudy {
