@@ -2,12 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include "ControllerImpl.h"
 #include "handexo/base/XmlModel.h"
 #include "handexo/controllers/Controller.h"
 #include "handexo/controllers/Controllers.h"
 #include "handexo/core/CoreTypes.h"
 #include "handexo/core/Model.h"
+#include "handexo/core/ModelOutputs.h"
 #include "handexo/core/SystemBuilder.h"
 #include "handexo/devices/DeviceTypes.h"
 #include "handexo/devices/Motor.h"
@@ -228,4 +231,44 @@ TEST(AdmittanceController, StateAttributesAreItsLawParameters) {
     auto wrong = edited.find("motor")->clone();
     wrong->name = "adm";
     EXPECT_THROW(shared.applyStateParameters(*wrong, s), std::invalid_argument);
+}
+
+TEST(AdmittanceController, OutputsAreItsCommandAndItsLawsStates) {
+    // desired_angle, torque and the virtual point by name, as the controller reports them
+    const auto r = registry();
+    Model model(readModelString(rig("",
+                                    "<AdmittanceController name=\"adm\" ring_gear=\"motor_angle\" "
+                                    "gear_ratio=\"1\" m=\"0.1\" c=\"0.01\" kp=\"1\"/>"),
+                                r),
+                r);
+    SimTK::State s = model.initialState();
+    s.updU()[0] = 0.5;
+    SimTK::RungeKuttaMersonIntegrator integrator(model.system());
+    SimTK::TimeStepper stepper(model.system(), integrator);
+    stepper.initialize(s);
+    stepper.stepTo(0.05);
+    const SimTK::State& t = integrator.getState();
+    model.system().realize(t, SimTK::Stage::Velocity);
+    const ControllerReport report =
+        model.findComponentAs<Controller>("adm")->bind(model).calcReport(t);
+    std::map<std::string, double> out;
+    for (const BoundOutput& b : bindOutputsOf(model, "adm")) b.calc(t, &out[b.name]);
+    EXPECT_EQ(out.size(), 8u);
+    EXPECT_EQ(out.at("desired_angle"), report.desiredAngle);
+    EXPECT_EQ(out.at("torque"), report.torque);
+    const char* names[] = {"point_x",       "point_y",       "point_z",
+                           "point_speed_x", "point_speed_y", "point_speed_z"};
+    for (int i = 0; i < 6; ++i) EXPECT_EQ(out.at(names[i]), report.states[i]) << names[i];
+    EXPECT_NE(out.at("point_speed_y"), 0);  // the ring pushed the point
+    // the motor's outputs: its torque is the controller's, within the limit
+    double torque;
+    bindOutput(model, "motor.torque", {}, "", "").calc(t, &torque);
+    EXPECT_EQ(torque, report.torque);
+}
+
+TEST(Controller, TheRingGearIsTheJointCarryingTheLoadCellsRing) {
+    // without ring_gear, the pin whose child carries the load cell's ring: here the motor's own
+    const auto r = registry();
+    Model model(readModelString(rig(kNoRing, "<PassiveController name=\"c\"/>"), r), r);
+    EXPECT_EQ(model.findComponentAs<Controller>("c")->ringGear(), "motor_angle");
 }

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "DeviceTestUtil.h"
+#include "handexo/core/ModelOutputs.h"
 #include "handexo/core/ModelSummary.h"
 #include "handexo/core/SystemBuilder.h"
 #include "handexo/devices/GearTrain.h"
@@ -232,4 +233,28 @@ TEST(GearTrain, ReducedFormReportsALoopAndAMotorOnAFollower) {
                   std::string::npos)
             << e.what();
     }
+}
+
+TEST(GearTrain, AFollowersCoordinateOutputsFollowTheDriver) {
+    // index_angle = -motor_angle and thumb_angle = +motor_angle, value and speed, through the
+    // outputs a Report records (COORDINATE.value, COORDINATE.speed)
+    const auto r = test::deviceRegistry();
+    Model m(readModelString(withForm(test::threeGears(), "reduced"), r), r);
+    SimTK::State s = m.initialState();
+    s.updQ()[m.built().qIndex(s, "motor_angle")] = 0.3;
+    s.updU()[m.built().uIndex(s, "motor_angle")] = -1.2;
+    m.system().realize(s, SimTK::Stage::Velocity);
+    auto read = [&](const std::string& path) {
+        double x;
+        bindOutput(m, path, {}, "", "").calc(s, &x);
+        return x;
+    };
+    EXPECT_EQ(read("index_angle.value"), -0.3);
+    EXPECT_EQ(read("index_angle.speed"), 1.2);
+    EXPECT_EQ(read("thumb_angle.value"), 0.3);
+    EXPECT_EQ(read("thumb_angle.speed"), -1.2);
+    // and a follower body's pose is the marker's geometry
+    double p[3];
+    bindOutput(m, "index_part.orientation", {}, "", "").calc(s, p);
+    EXPECT_NEAR(p[0], std::cos(-0.15), 1e-15);
 }

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "DeviceTestUtil.h"
+#include "handexo/core/ModelOutputs.h"
 #include "handexo/core/StateVariables.h"
 #include "handexo/core/SystemBuilder.h"
 #include "handexo/devices/LoadCell.h"
@@ -86,4 +87,29 @@ TEST(LoadCell, MustNameARingBushing) {
             .find("s.xml:7: error: LoadCell 'cell': bushing 'mcp' names no RingBushing ('mcp' "
                   "is a PinJoint)"),
         std::string::npos);
+}
+
+TEST(LoadCell, OutputsAreItsReadingsInTheSensorFrame) {
+    const auto r = test::deviceRegistry();
+    Model m(readModelString(sensorModel("<LoadCell name=\"cell\" bushing=\"bushing\" "
+                                        "bias=\"0.1 0.2 0.3\" noise=\"0.05 0.05 0.05\" "
+                                        "sample_rate=\"100\"/>"),
+                            r),
+            r);
+    const auto cell = m.findComponentAs<LoadCell>("cell")->bind(m);
+    SimTK::State s = m.initialState();
+    s.updQ()[0] = -0.02;
+    s.setTime(0.034);  // sample round(3.4) = 3
+    m.system().realize(s, SimTK::Stage::Velocity);
+    double force[3], reading[3], deflection[3];
+    bindOutput(m, "cell.force", {}, "", "").calc(s, force);
+    bindOutput(m, "cell.reading", {}, "", "").calc(s, reading);
+    bindOutput(m, "cell.deflection", {}, "", "").calc(s, deflection);
+    const Vec3 expected = cell.calcReading(s, 3), f = cell.calcForce(s), d = cell.calcDeflection(s);
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_EQ(force[i], f[i]);
+        EXPECT_EQ(reading[i], expected[i]);
+        EXPECT_EQ(deflection[i], d[i]);
+    }
+    EXPECT_NE(reading[0], force[0] + 0.1);  // noise
 }

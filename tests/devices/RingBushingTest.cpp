@@ -142,6 +142,28 @@ TEST(RingBushing, EnergyIsConservedOnAGearedRing) {
     EXPECT_GT(turned, 0.01) << "the finger should have turned the geared ring";
 }
 
+TEST(RingBushing, PowersOnRingAndFingerSumToTheEnergyRate) {
+    // f on the ring and -f on the finger: their powers sum to -(dV/dt + dissipated power),
+    // with dV/dt by central differences along the motion (the finger turning at u)
+    const auto r = test::deviceRegistry();
+    Model m(readModelString(test::modelXml(kRingOnPin), r), r);
+    const auto handle = m.findComponentAs<RingBushing>("bushing")->bind(m);
+    const double q = 0.2, u = 1.5, h = 1e-6;
+    auto at = [&](double angle) {
+        SimTK::State s = m.initialState();
+        s.updQ()[0] = angle;
+        s.updU()[0] = u;
+        m.system().realize(s, SimTK::Stage::Velocity);
+        return handle.calcOutputs(s);
+    };
+    const RingBushingOutputs o = at(q);
+    const double dVdt = (at(q + h * u).potentialEnergy - at(q - h * u).potentialEnergy) / (2 * h);
+    EXPECT_GT(o.power, 0);
+    EXPECT_NEAR(o.powerOnRing, 0, 1e-15);  // the ring is welded
+    EXPECT_LT(o.powerOnFinger, 0);         // the ring resists the finger
+    EXPECT_NEAR(o.powerOnRing + o.powerOnFinger, -(dVdt + o.power), 1e-8 * o.power);
+}
+
 TEST(RingBushing, StiffnessAndDampingAreStateParameters) {
     const auto r = test::deviceRegistry();
     Model m(readModelString(test::modelXml(kRingOnPin), r), r);

@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "MuscleTestSupport.h"
+#include "handexo/core/ModelOutputs.h"
 #include "handexo/core/ModelSummary.h"
 #include "handexo/muscles/HillMuscle.h"
 
@@ -235,4 +237,40 @@ TEST(HillMuscle, HandModelWritesAndReadsBackTheSameSpecs) {
 }
 
 }  // namespace
+}  // namespace handexo
+
+namespace handexo {
+
+TEST(HillMuscle, OutputsAreItsPathAndForces) {
+    // one output per spanned coordinate (moment_arm_<coordinate>), and the forces of the fibre
+    // model at the state's path length and speed
+    const Registry r = test::muscleRegistry();
+    const auto model = test::loadHand(r);
+    SimTK::State s = model->initialState();
+    test::setCoordinate(*model, s, "mcp_flexion", test::deg(20));
+    s.updU()[model->built().uIndex(s, "mcp_flexion")] = 1.0;
+    model->system().realize(s, SimTK::Stage::Velocity);
+    const HillMuscle& fdp = *model->findComponentAs<HillMuscle>("FDP");
+    const MusclePath path = fdp.bindPath(*model);
+    PathGeometry g;
+    path.calcGeometry(s, g, true);
+    std::map<std::string, double> out;
+    for (const BoundOutput& b : bindOutputsOf(*model, "FDP")) b.calc(s, &out[b.name]);
+    EXPECT_EQ(out.size(), 7 + path.getCoordinateNames().size());
+    for (std::size_t k = 0; k < g.momentArms.size(); ++k)
+        EXPECT_EQ(out.at("moment_arm_" + path.getCoordinateNames()[k]), g.momentArms[k]);
+    EXPECT_EQ(out.at("length"), g.length);
+    EXPECT_DOUBLE_EQ(out.at("lengthening_speed"), g.lengtheningSpeed);
+    EXPECT_LT(out.at("lengthening_speed"), 0);  // flexing shortens a flexor
+    EXPECT_DOUBLE_EQ(out.at("max_active_force"),
+                     fdp.calcMaxActiveForce(g.length, g.lengtheningSpeed));
+    EXPECT_DOUBLE_EQ(out.at("passive_force"),
+                     fdp.calcPassiveForce(fdp.calcFiberState(g.length, g.lengtheningSpeed)));
+    EXPECT_EQ(out.at("tension"), 0);  // nothing set it
+    fdp.bindTension(*model).set(s, 12.5);
+    double tension;
+    bindOutput(*model, "FDP.tension", {}, "", "").calc(s, &tension);
+    EXPECT_EQ(tension, 12.5);
+}
+
 }  // namespace handexo
