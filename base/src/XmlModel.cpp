@@ -17,6 +17,7 @@ namespace {
 
 constexpr const char* kRootTag = "handexo";
 constexpr const char* kIncludeTag = "include";
+constexpr const char* kSetTag = "set";
 
 class Reader {
 public:
@@ -97,10 +98,15 @@ private:
             readInclude(e, where);
             return;
         }
+        if (tag == kSetTag) {
+            readSet(e, where);
+            return;
+        }
         const ComponentType* type = m_registry.find(tag);
         if (!type) {
             std::vector<std::string> known = m_registry.tags();
             known.push_back(kIncludeTag);
+            known.push_back(kSetTag);
             const std::string guess = closestName(tag, known);
             const char* name = e.Attribute("name");
             m_diagnostics.error(where, tag, name ? name : "",
@@ -134,6 +140,48 @@ private:
         fs::path target(file);
         if (target.is_relative()) target = fs::path(where.file).parent_path() / target;
         readFile(target.lexically_normal().string(), where);
+    }
+
+    // <set parameter="COMPONENT.ATTRIBUTE" value="..."/>: changes a component read above it
+    void readSet(const tinyxml2::XMLElement& e, const SourceLocation& where) {
+        const char* parameter = e.Attribute("parameter");
+        const char* value = e.Attribute("value");
+        for (auto* a = e.FirstAttribute(); a; a = a->Next()) {
+            const std::string key = a->Name();
+            if (key != "parameter" && key != "value")
+                m_diagnostics.error(where, kSetTag, "", "unknown attribute '" + key + "'");
+        }
+        if (!parameter || !value) {
+            m_diagnostics.error(where, kSetTag, "",
+                                std::string("missing required attribute '") +
+                                    (parameter ? "value" : "parameter") + "'");
+            return;
+        }
+        const std::string p = parameter;
+        const auto dot = p.find('.');
+        if (dot == std::string::npos || dot == 0 || dot + 1 == p.size()) {
+            m_diagnostics.error(where, kSetTag, "",
+                                "parameter '" + p + "': expected COMPONENT.ATTRIBUTE");
+            return;
+        }
+        const std::string component = p.substr(0, dot), attribute = p.substr(dot + 1);
+        ComponentSpec* target = m_out.upd(component);
+        if (!target) {
+            const std::string guess = closestName(component, m_out.names());
+            m_diagnostics.error(where, kSetTag, "",
+                                "parameter '" + p + "': no component '" + component +
+                                    "' is defined above this line" +
+                                    (guess.empty() ? "" : "; did you mean '" + guess + "'?"));
+            return;
+        }
+        try {
+            setAttribute(m_registry, *target, attribute, value);
+        } catch (const InputError& error) {
+            // the value's problem, at the set's own line
+            for (const Diagnostic& d : error.diagnostics())
+                m_diagnostics.error(where, target->typeName(), target->name,
+                                    "<set parameter=\"" + p + "\">: " + d.message);
+        }
     }
 
     // attributes and child elements of a component (hasName) or of one of its children

@@ -149,6 +149,43 @@ TEST(XmlModel, IncludeCycleAndMissingInclude) {
                   (dir / "none.xml").string() + "'");
 }
 
+TEST(XmlModel, SetChangesAComponentDefinedAbove) {
+    const fs::path dir = fs::temp_directory_path() / "handexo_xml_set";
+    writeFile(dir / "overlay.xml",
+              test::modelXml("<set parameter=\"b.mass\" value=\"2.5\"/>\n"
+                             "<set parameter=\"w.orientation_in_parent_deg\" value=\"0 0 90\"/>"));
+    const fs::path top = writeFile(
+        dir / "top.xml", test::modelXml(std::string(kBody) +
+                                        "\n<WeldJoint name=\"w\" parent=\"ground\" child=\"b\"/>\n"
+                                        "<include file=\"overlay.xml\"/>"));
+    const auto r = test::coreRegistry();
+    const ModelSpec spec = readModelFile(top, r);
+    ASSERT_EQ(spec.size(), 2u);
+    const auto& mass = *r.get("Body").attributes->find("mass");
+    EXPECT_EQ(mass.numbers(spec.at(0))[0], 2.5);
+    const auto& orientation = *r.get("WeldJoint").attributes->find("orientation_in_parent");
+    EXPECT_NEAR(orientation.numbers(spec.at(1))[2], M_PI / 2, 1e-15);
+    // the written file is flat: the set is applied
+    const ModelSpec back = readModelString(writeModelXml(spec, r), r);
+    EXPECT_TRUE(sameSpec(r, spec.at(0), back.at(0)));
+}
+
+TEST(XmlModel, SetErrorsNameTheSetsLine) {
+    EXPECT_EQ(errorsOf("<set parameter=\"b.mass\" value=\"1\"/>\n" + std::string(kBody)),
+              "m.xml:2: error: set: parameter 'b.mass': no component 'b' is defined above this "
+              "line");
+    EXPECT_EQ(
+        errorsOf(std::string(kBody) + "\n<set parameter=\"b.mass\" value=\"-1\"/>"),
+        "m.xml:3: error: Body 'b': <set parameter=\"b.mass\">: mass must be >= 0 kg (got -1)");
+    EXPECT_EQ(errorsOf(std::string(kBody) + "\n<set parameter=\"b.mas\" value=\"1\"/>"),
+              "m.xml:3: error: Body 'b': <set parameter=\"b.mas\">: has no attribute 'mas'; did "
+              "you mean 'mass'?");
+    EXPECT_EQ(errorsOf(std::string(kBody) + "\n<set parameter=\"mass\" value=\"1\"/>"),
+              "m.xml:3: error: set: parameter 'mass': expected COMPONENT.ATTRIBUTE");
+    EXPECT_EQ(errorsOf(std::string(kBody) + "\n<set parameter=\"b.mass\"/>"),
+              "m.xml:3: error: set: missing required attribute 'value'");
+}
+
 TEST(XmlModel, WrittenFilesReadBackAndWriteAtomically) {
     const auto r = test::coreRegistry();
     const ModelSpec spec = readModelFile(std::string(HANDEXO_MODELS_DIR) + "/pendulum.xml", r);

@@ -5,7 +5,11 @@
 /// \par Format
 /// The root is `<handexo version="1">`. Each child element is a registered component type
 /// (`<Body name="..." mass="..."/>`) or `<include file="other.xml"/>`, which reads another model
-/// file (path relative to the including file) in place. Attributes are SI; an angle attribute
+/// file (path relative to the including file) in place, or `<set parameter="COMPONENT.ATTRIBUTE"
+/// value="..."/>`, which changes an attribute of a component defined above it (in this file or
+/// one read before it), as `handexo run --set` would: a file of `<set>`s is an overlay that a
+/// study includes after its components (a calibration, a tuned controller). Attributes are SI; an
+/// angle attribute
 /// `X` may be given in degrees as `X_deg` instead. Every problem is reported as
 /// `FILE:LINE: error: COMPONENT 'NAME': message`; several are collected before reading stops.
 
