@@ -1,5 +1,5 @@
 find_package(CLI11 REQUIRED)
-add_executable(handexo src/main.cpp src/CompareCommand.cpp src/PaperCommand.cpp
+add_executable(handexo src/main.cpp src/CalibrateCommand.cpp src/CompareCommand.cpp src/PaperCommand.cpp
     src/ProcessCommand.cpp
     src/Progress.cpp src/Registry.cpp src/RunCommand.cpp src/SchemaCommand.cpp
     src/SessionPaths.cpp src/SweepCommand.cpp src/SynthSessionCommand.cpp src/ValidateCommand.cpp)

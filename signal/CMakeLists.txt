@@ -14,6 +14,7 @@ handexo_add_library(NAME signal
         src/Recording.cpp
         src/ResamplePoly.cpp
         src/SessionComparison.cpp
+        src/SessionCurves.cpp
         src/SessionData.cpp
         src/SessionOutput.cpp
         src/SessionPipeline.cpp

@@ -21,5 +21,7 @@ void addPaperCommand(CLI::App& app);
 void addProcessCommand(CLI::App& app);
 void addSynthSessionCommand(CLI::App& app);
 void addCompareCommand(CLI::App& app);
+void addCalibrateCommand(CLI::App& app);
+void addTuneCommand(CLI::App& app);
 
 }  // namespace handexo::cli

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
     handexo::cli::addProcessCommand(app);
     handexo::cli::addSynthSessionCommand(app);
     handexo::cli::addCompareCommand(app);
+    handexo::cli::addCalibrateCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -274,6 +274,11 @@ ProcessedSession processSession(const DeviceData& device, const EmgData& emg,
         j["emg_normalisation"] = emgScale;
     }
     j["signals"] = out.names;
+    // the settings it was processed with, so that a simulation can be processed alike
+    nlohmann::json processing = nlohmann::json::object();
+    for (const auto& a : sessionRegistry().get(ProcessingSpec::kTypeName).attributes->attributes())
+        processing[a.name()] = a.format(p);
+    j["processing"] = processing;
     return out;
 }
 

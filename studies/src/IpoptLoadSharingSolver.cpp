@@ -10,6 +10,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "IpoptStatus.h"
+
 namespace handexo {
 
 namespace {
@@ -18,51 +20,6 @@ using Ipopt::Index;
 using Ipopt::Number;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// the name of an Ipopt return code, as IpReturnCodes_inc.h spells it
-const char* codeName(Ipopt::ApplicationReturnStatus status) {
-    switch (status) {
-        case Ipopt::Solve_Succeeded:
-            return "Solve_Succeeded";
-        case Ipopt::Solved_To_Acceptable_Level:
-            return "Solved_To_Acceptable_Level";
-        case Ipopt::Infeasible_Problem_Detected:
-            return "Infeasible_Problem_Detected";
-        case Ipopt::Search_Direction_Becomes_Too_Small:
-            return "Search_Direction_Becomes_Too_Small";
-        case Ipopt::Diverging_Iterates:
-            return "Diverging_Iterates";
-        case Ipopt::User_Requested_Stop:
-            return "User_Requested_Stop";
-        case Ipopt::Feasible_Point_Found:
-            return "Feasible_Point_Found";
-        case Ipopt::Maximum_Iterations_Exceeded:
-            return "Maximum_Iterations_Exceeded";
-        case Ipopt::Restoration_Failed:
-            return "Restoration_Failed";
-        case Ipopt::Error_In_Step_Computation:
-            return "Error_In_Step_Computation";
-        case Ipopt::Maximum_CpuTime_Exceeded:
-            return "Maximum_CpuTime_Exceeded";
-        case Ipopt::Not_Enough_Degrees_Of_Freedom:
-            return "Not_Enough_Degrees_Of_Freedom";
-        case Ipopt::Invalid_Problem_Definition:
-            return "Invalid_Problem_Definition";
-        case Ipopt::Invalid_Option:
-            return "Invalid_Option";
-        case Ipopt::Invalid_Number_Detected:
-            return "Invalid_Number_Detected";
-        case Ipopt::Unrecoverable_Exception:
-            return "Unrecoverable_Exception";
-        case Ipopt::NonIpopt_Exception_Thrown:
-            return "NonIpopt_Exception_Thrown";
-        case Ipopt::Insufficient_Memory:
-            return "Insufficient_Memory";
-        case Ipopt::Internal_Error:
-            return "Internal_Error";
-    }
-    return "unknown Ipopt return code";
-}
 
 LoadSharingStatus toStatus(Ipopt::ApplicationReturnStatus status) {
     switch (status) {
@@ -300,7 +257,7 @@ void IpoptLoadSharingSolver::solve(const LoadSharingProblem& problem, LoadSharin
 
     // the rest of the result, from the point Ipopt ended at (NaN if it reported none)
     out.status = toStatus(code);
-    out.message = std::string("Ipopt: ") + codeName(code);
+    out.message = std::string("Ipopt: ") + detail::ipoptStatusName(code);
     out.solver = "ipopt";
     if (!finalized) {
         out.iterations = 0;

@@ -1,0 +1,169 @@
+#include "handexo/signal/SessionCurves.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "handexo/base/Diagnostics.h"
+#include "handexo/signal/Cycles.h"
+#include "handexo/signal/Interpolation.h"
+#include "handexo/signal/SessionData.h"
+
+namespace handexo::signal {
+
+namespace {
+
+constexpr double kDeg = 180 / M_PI;
+// the signals a simulation has: (session name, simulation column); the angle and speed are made
+const char* const kForces[3][2] = {
+    {"force_x", "ring_force_x"}, {"force_y", "ring_force_y"}, {"force_z", "ring_force_z"}};
+
+const std::vector<double>& need(const Table& t, const std::string& column,
+                                const std::string& file) {
+    if (t.find(column) < 0)
+        throw InputError(SourceLocation{file, 1}, "", "", "no column '" + column + "'");
+    return t.column(column);
+}
+
+}  // namespace
+
+int SessionCurves::find(const std::string& name) const {
+    for (std::size_t i = 0; i < names.size(); ++i)
+        if (names[i] == name) return int(i);
+    return -1;
+}
+
+SessionCurves sessionCurves(const ProcessedSession& session, const SessionSettings& settings,
+                            const std::string& source) {
+    SessionCurves c;
+    c.source = source;
+    c.names = session.names;
+    for (const auto& s : session.statistics) {
+        c.mean.push_back(s.mean);
+        c.std.push_back(s.std);
+    }
+    c.cycles = int(session.cycles.keptCount());
+    c.cycleDuration = session.cycles.meanKeptDuration();
+    c.extensionAt = settings.session.extension_at;
+    c.processing = settings.processing;
+    return c;
+}
+
+SessionCurves readSessionCurves(const std::string& path) {
+    namespace fs = std::filesystem;
+    if (!fs::is_directory(path)) {
+        const SessionSettings settings = sessionSettings(readSessionSpec(path));
+        const ProcessedSession session =
+            processSession(readDeviceData(settings), readEmgData(settings), settings);
+        return sessionCurves(session, settings, path);
+    }
+    // a folder written by handexo process
+    const std::string cyclesFile = path + "/cycles.csv", summaryFile = path + "/session_summary.json";
+    for (const auto& f : {cyclesFile, summaryFile})
+        if (!fs::exists(f))
+            throw InputError(SourceLocation{path, 0}, "", "",
+                             "is a folder without " + fs::path(f).filename().string() +
+                                 " (expected a session file or the output of handexo process)");
+    const Table cycles = readTable(cyclesFile);
+    std::ifstream in(summaryFile);
+    nlohmann::json summary;
+    try {
+        in >> summary;
+    } catch (const std::exception& e) {
+        throw InputError(SourceLocation{summaryFile, 0}, "", "",
+                         std::string("is not valid JSON: ") + e.what());
+    }
+    SessionCurves c;
+    c.source = path;
+    need(cycles, "phase", cyclesFile);
+    for (const auto& column : cycles.columns()) {
+        const std::string suffix = "_mean";
+        if (column.size() <= suffix.size() ||
+            column.compare(column.size() - suffix.size(), suffix.size(), suffix) != 0)
+            continue;
+        const std::string name = column.substr(0, column.size() - suffix.size());
+        c.names.push_back(name);
+        c.mean.push_back(cycles.column(column));
+        c.std.push_back(need(cycles, name + "_std", cyclesFile));
+    }
+    try {
+        c.cycles = summary.at("cycles").at("kept").get<int>();
+        c.cycleDuration = summary.at("mean_cycle_duration_s").get<double>();
+        c.extensionAt = summary.at("extension_at").get<std::string>();
+    } catch (const std::exception& e) {
+        throw InputError(SourceLocation{summaryFile, 0}, "", "",
+                         std::string("lacks a key handexo process writes: ") + e.what());
+    }
+    if (summary.contains("processing"))
+        for (const auto& [name, value] : summary["processing"].items())
+            setAttribute(sessionRegistry(), c.processing, name, value.get<std::string>());
+    if (c.find("motor_angle") < 0)
+        throw InputError(SourceLocation{cyclesFile, 1}, "", "", "no column 'motor_angle_mean'");
+    return c;
+}
+
+SessionCurves simulatedCurves(const Table& simulation, const std::string& simulationName,
+                              const SessionCurves& session) {
+    const ProcessingSpec& p = session.processing;
+    DeviceData device;
+    device.file = simulationName;
+    device.time = need(simulation, "time", simulationName);
+    device.position = need(simulation, "motor_angle", simulationName);
+    for (int k = 0; k < 3; ++k) device.force[k] = need(simulation, kForces[k][1], simulationName);
+    const std::vector<double> grid = uniformGrid(device.time.front(), device.time.back(), p.rate);
+    const std::vector<double> position = processPosition(device, grid, p);
+
+    // full extensions, refined between samples: where the angle's rate, linearly interpolated,
+    // changes sign next to the detected sample (a continuous function of the run)
+    const std::vector<std::size_t> found = fullExtensions(position, p.rate, session.extensionAt, p);
+    const std::vector<double> rate = gradient(position, 1 / p.rate);
+    const double towards = session.extensionAt == "min" ? 1.0 : -1.0;  // rate sign after it
+    std::vector<double> starts, atStart;
+    for (std::size_t i : found) {
+        if (i < 2 || i + 2 >= position.size()) continue;
+        std::size_t k = towards * rate[i] < 0 ? i : i - 1;  // the crossing lies in [k, k + 1]
+        const double a = towards * rate[k], b = towards * rate[k + 1];
+        const double f = a < 0 && b >= 0 ? a / (a - b) : (a >= 0 ? 0.0 : 1.0);
+        starts.push_back(grid[k] + f / p.rate);
+        atStart.push_back(position[k] + f * (position[k + 1] - position[k]));
+    }
+    if (starts.size() < 2)
+        throw InputError(SourceLocation{simulationName, 0}, "", "",
+                         "has " + std::to_string(starts.size()) +
+                             " full extensions of the motor angle between its ends; one cycle "
+                             "needs two (simulate more cycles)");
+    double extension = 0;
+    for (double v : atStart) extension += v / atStart.size();
+
+    const double sign = session.extensionAt == "min" ? 1.0 : -1.0;
+    std::vector<double> angle(position.size());
+    for (std::size_t i = 0; i < angle.size(); ++i)
+        angle[i] = sign * (position[i] - extension) * kDeg;
+    std::vector<std::vector<double>> signals{angle, gradient(angle, 1 / p.rate)};
+    for (int k = 0; k < 3; ++k) signals.push_back(processForce(device, k, 0.0, grid, p));
+
+    SessionCurves out;
+    out.source = simulationName;
+    out.names = {"motor_angle", "motor_speed", "force_x", "force_y", "force_z"};
+    out.extensionAt = session.extensionAt;
+    out.processing = p;
+    out.cycles = int(starts.size()) - 1;
+    out.cycleDuration = (starts.back() - starts.front()) / out.cycles;
+    const int points = session.points() > 1 ? session.points() : p.cycle_points;
+    for (const auto& x : signals) {
+        std::vector<std::vector<double>> cycles;
+        for (std::size_t k = 0; k + 1 < starts.size(); ++k) {
+            std::vector<double> queries(points);
+            for (int j = 0; j < points; ++j)
+                queries[j] = starts[k] + (starts[k + 1] - starts[k]) * j / (points - 1);
+            cycles.push_back(interpolateLinear(grid, x, queries));
+        }
+        const CycleStatistics s = cycleStatistics(cycles);
+        out.mean.push_back(s.mean);
+        out.std.push_back(s.std);
+    }
+    return out;
+}
+
+}  // namespace handexo::signal

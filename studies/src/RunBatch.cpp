@@ -1,0 +1,176 @@
+#include "handexo/studies/RunBatch.h"
+
+#include <Simbody.h>
+
+#include <algorithm>
+#include <atomic>
+#include <map>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include "handexo/base/Registry.h"
+#include "handexo/core/Model.h"
+
+namespace handexo {
+
+namespace {
+
+// where an edit goes: into the State, into the study's settings, or into a rebuilt system
+enum class Target { State, Settings, Rebuild };
+
+std::string withoutDegrees(const std::string& attribute) {
+    const std::string suffix = "_deg";
+    return attribute.size() > suffix.size() &&
+                   attribute.compare(attribute.size() - suffix.size(), suffix.size(), suffix) == 0
+               ? attribute.substr(0, attribute.size() - suffix.size())
+               : attribute;
+}
+
+// the columns of `table` named in `keep` (and time), in the table's order
+Table keepColumns(const Table& table, const std::vector<std::string>& keep) {
+    std::vector<int> index;
+    std::vector<std::string> names;
+    for (std::size_t c = 0; c < table.columnCount(); ++c) {
+        const std::string& n = table.columns()[c];
+        if (n == "time" || std::find(keep.begin(), keep.end(), n) != keep.end()) {
+            index.push_back(int(c));
+            names.push_back(n);
+        }
+    }
+    Table out(names);
+    out.name = table.name;
+    out.inDegrees = table.inDegrees;
+    out.reserve(table.rowCount());
+    std::vector<double> row(index.size());
+    for (std::size_t r = 0; r < table.rowCount(); ++r) {
+        for (std::size_t k = 0; k < index.size(); ++k) row[k] = table.at(r, index[k]);
+        out.appendRow(row);
+    }
+    return out;
+}
+
+}  // namespace
+
+struct RunBatch::Impl {
+    ModelSpec study;
+    const Registry registry;
+    RunBatchOptions options;
+    int jobs = 1;
+    std::map<std::string, Target> targets;  // by COMPONENT.ATTRIBUTE
+    // per worker: built models by the text of their rebuilding edits
+    mutable std::vector<std::map<std::string, std::shared_ptr<const Model>>> models;
+    mutable std::atomic<int> runs{0};
+
+    Impl(ModelSpec s, const Registry& r, RunBatchOptions o)
+        : study(std::move(s)), registry(r), options(std::move(o)) {
+        jobs = options.jobs > 0 ? options.jobs : int(std::max(1u, std::thread::hardware_concurrency()));
+        models.resize(jobs);
+    }
+
+    Target classify(const SweepSetting& s) {
+        const std::string key = s.component + "." + withoutDegrees(s.attribute);
+        if (const auto it = targets.find(key); it != targets.end()) return it->second;
+        const ComponentSpec* component = study.find(s.component);
+        const ComponentType& type = registry.get(component->typeName());
+        const std::unique_ptr<Component> probe = type.build(*component);
+        const auto state = probe->stateAttributes();
+        Target t = Target::Rebuild;
+        if (probe->kind() == ComponentKind::Setting)
+            t = Target::Settings;
+        else if (std::find(state.begin(), state.end(), withoutDegrees(s.attribute)) != state.end())
+            t = Target::State;
+        return targets[key] = t;
+    }
+
+    // one run on worker `worker`'s models; throws on failure
+    StudyRun runCase(const std::vector<SweepSetting>& settings, const ModelSpec& edited,
+                     int worker) const {
+        std::string key;
+        ModelSpec rebuilt = study;
+        for (const auto& s : settings)
+            if (targets.at(s.component + "." + withoutDegrees(s.attribute)) == Target::Rebuild) {
+                key += s.text() + "\n";
+                applySweepSetting(registry, rebuilt, s, "setting " + s.text());
+            }
+        auto& cache = models[worker];
+        auto it = cache.find(key);
+        if (it == cache.end()) {
+            if (cache.size() >= 8) cache.clear();  // finite differences make many; keep a few
+            it = cache.emplace(key, std::make_shared<const Model>(std::move(rebuilt), registry))
+                     .first;
+        }
+        const std::shared_ptr<const Model> model = it->second;
+        SimTK::State state = model->initialState();
+        std::set<std::string> applied;
+        for (const auto& s : settings)
+            if (targets.at(s.component + "." + withoutDegrees(s.attribute)) == Target::State &&
+                applied.insert(s.component).second)
+                model->findComponent(s.component)
+                    ->applyStateAttributes(*model, *edited.find(s.component), state);
+        const HybridStudy hybrid(*model, edited);
+        StudyRun run = hybrid.run(state);
+        if (!options.columns.empty()) run.table = keepColumns(run.table, options.columns);
+        return run;
+    }
+};
+
+RunBatch::RunBatch(ModelSpec study, const Registry& registry, RunBatchOptions options)
+    : m_impl(std::make_unique<Impl>(std::move(study), registry, std::move(options))) {}
+
+RunBatch::~RunBatch() = default;
+
+const ModelSpec& RunBatch::study() const {
+    return m_impl->study;
+}
+
+const Registry& RunBatch::registry() const {
+    return m_impl->registry;
+}
+
+int RunBatch::jobs() const {
+    return m_impl->jobs;
+}
+
+int RunBatch::runsUsed() const {
+    return m_impl->runs;
+}
+
+std::vector<RunOutcome> RunBatch::run(const std::vector<std::vector<SweepSetting>>& cases) const {
+    Impl& m = *m_impl;
+    // every edit checked (and classified) before anything runs
+    std::vector<ModelSpec> edited;
+    edited.reserve(cases.size());
+    for (const auto& settings : cases) {
+        ModelSpec spec = m.study;
+        for (const auto& s : settings) {
+            applySweepSetting(m.registry, spec, s, "setting " + s.text());
+            m.classify(s);
+        }
+        edited.push_back(std::move(spec));
+    }
+    std::vector<RunOutcome> out(cases.size());
+    std::atomic<std::size_t> next{0};
+    auto worker = [&](int id) {
+        for (std::size_t k = next++; k < cases.size(); k = next++) {
+            try {
+                out[k].run = m.runCase(cases[k], edited[k], id);
+                out[k].ok = true;
+            } catch (const std::exception& e) {
+                out[k].error = e.what();
+            }
+            ++m.runs;
+        }
+    };
+    const int jobs = std::max(1, std::min<int>(m.jobs, int(cases.size())));
+    if (jobs == 1) {
+        worker(0);
+    } else {
+        std::vector<std::thread> pool;
+        for (int j = 0; j < jobs; ++j) pool.emplace_back(worker, j);
+        for (auto& t : pool) t.join();
+    }
+    return out;
+}
+
+}  // namespace handexo
