@@ -2,7 +2,7 @@ find_package(CLI11 REQUIRED)
 add_executable(handexo src/main.cpp src/CalibrateCommand.cpp src/CompareCommand.cpp src/PaperCommand.cpp
     src/ProcessCommand.cpp
     src/Progress.cpp src/Registry.cpp src/RunCommand.cpp src/SchemaCommand.cpp
-    src/SessionPaths.cpp src/SweepCommand.cpp src/SynthSessionCommand.cpp src/ValidateCommand.cpp)
+    src/SessionPaths.cpp src/SweepCommand.cpp src/SynthSessionCommand.cpp src/TuneCommand.cpp src/ValidateCommand.cpp)
 target_link_libraries(handexo PRIVATE handexo::paper handexo::studies handexo::signal CLI11::CLI11)
 target_compile_definitions(handexo PRIVATE HANDEXO_VERSION="${PROJECT_VERSION}"
     HANDEXO_SOURCE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"

@@ -1,5 +1,9 @@
+# NLopt (Debian libnlopt-cxx-dev) for the derivative-free tuning search (BoxSearch.cpp)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt_cxx)
 handexo_add_library(NAME studies SIMBODY_PCH
     SOURCES
+        src/BoxSearch.cpp
         src/Calibration.cpp
         src/CalibrationReport.cpp
         src/DirectLoadSharingSolver.cpp
@@ -22,7 +26,10 @@ handexo_add_library(NAME studies SIMBODY_PCH
         src/StudyTypes.cpp
         src/Sweep.cpp
         src/SweepPlan.cpp
+        src/StudyScenario.cpp
         src/SweepSummary.cpp
         src/Trajectory.cpp
+        src/Tuning.cpp
+        src/TuningReport.cpp
     PUBLIC_DEPS handexo::controllers handexo::muscles handexo::core handexo::signal Eigen3::Eigen
-    PRIVATE_DEPS PkgConfig::IPOPT)
+    PRIVATE_DEPS PkgConfig::IPOPT PkgConfig::NLOPT)

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
     handexo::cli::addSynthSessionCommand(app);
     handexo::cli::addCompareCommand(app);
     handexo::cli::addCalibrateCommand(app);
+    handexo::cli::addTuneCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

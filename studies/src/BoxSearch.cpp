@@ -1,0 +1,152 @@
+#include "handexo/studies/BoxSearch.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <nlopt.hpp>
+#include <stdexcept>
+
+namespace handexo {
+
+namespace {
+
+double toBox(const BoxDimension& d, double u) {
+    return d.log ? std::exp(std::log(d.lower) + u * (std::log(d.upper) - std::log(d.lower)))
+                 : d.lower + u * (d.upper - d.lower);
+}
+
+bool feasible(const BoxEvaluation& e) {
+    return std::isfinite(e.objective) && e.violation <= 0;
+}
+
+// the state COBYLA's callbacks share: the last point's evaluation, and everything so far
+struct Refinement {
+    const std::vector<BoxDimension>* box;
+    const BoxEvaluator* evaluate;
+    BoxSearchResult* out;
+    std::vector<double> lastU;
+    BoxEvaluation last;
+    double failedObjective = 0;  // what a failed evaluation reports to COBYLA
+
+    const BoxEvaluation& at(const std::vector<double>& u) {
+        if (u == lastU) return last;
+        std::vector<double> x(u.size());
+        for (std::size_t i = 0; i < u.size(); ++i)
+            x[i] = toBox((*box)[i], std::clamp(u[i], 0.0, 1.0));
+        last = (*evaluate)({x}).at(0);
+        lastU = u;
+        out->points.push_back(x);
+        out->evaluations.push_back(last);
+        out->stages.push_back("refine");
+        return last;
+    }
+};
+
+double objectiveOf(unsigned n, const double* u, double*, void* data) {
+    auto& r = *static_cast<Refinement*>(data);
+    const BoxEvaluation& e = r.at(std::vector<double>(u, u + n));
+    return std::isfinite(e.objective) ? e.objective : r.failedObjective;
+}
+
+double violationOf(unsigned n, const double* u, double*, void* data) {
+    auto& r = *static_cast<Refinement*>(data);
+    const BoxEvaluation& e = r.at(std::vector<double>(u, u + n));
+    return std::isfinite(e.objective) ? e.violation : std::max(e.violation, 1.0);
+}
+
+}  // namespace
+
+BoxSearchResult searchBox(const std::vector<BoxDimension>& box, const BoxEvaluator& evaluate,
+                          const BoxSearchOptions& options) {
+    const std::size_t n = box.size();
+    if (n == 0) throw std::invalid_argument("searchBox: no dimension");
+    for (const auto& d : box)
+        if (!(d.lower < d.upper) || (d.log && !(d.lower > 0)) || !std::isfinite(d.upper))
+            throw std::invalid_argument("searchBox: each dimension needs lower < upper, finite "
+                                        "(and lower > 0 on a log scale)");
+    if (options.gridPoints < 2 || options.maxRefine < 0)
+        throw std::invalid_argument("searchBox: gridPoints >= 2 and maxRefine >= 0 expected");
+    BoxSearchResult out;
+
+    // the grid, axis 0 slowest
+    std::vector<std::size_t> index(n, 0);
+    std::vector<std::vector<double>> units;
+    while (true) {
+        std::vector<double> u(n);
+        for (std::size_t i = 0; i < n; ++i) u[i] = double(index[i]) / (options.gridPoints - 1);
+        units.push_back(u);
+        int axis = int(n) - 1;
+        while (axis >= 0 && ++index[axis] == std::size_t(options.gridPoints)) index[axis--] = 0;
+        if (axis < 0) break;
+    }
+    for (const auto& u : units) {
+        std::vector<double> x(n);
+        for (std::size_t i = 0; i < n; ++i) x[i] = toBox(box[i], u[i]);
+        out.points.push_back(x);
+        out.stages.push_back("grid");
+    }
+    out.evaluations = evaluate(out.points);
+    if (out.evaluations.size() != out.points.size())
+        throw std::logic_error("searchBox: one evaluation per point expected");
+    out.gridCount = int(out.points.size());
+
+    // COBYLA from the best grid point (the least violation when none is feasible)
+    int start = 0;
+    auto better = [&](int a, int b) {
+        const auto &ea = out.evaluations[a], &eb = out.evaluations[b];
+        if (feasible(ea) != feasible(eb)) return feasible(ea);
+        if (feasible(ea)) return ea.objective < eb.objective;
+        const double va = std::isfinite(ea.objective) ? ea.violation : 1e300,
+                     vb = std::isfinite(eb.objective) ? eb.violation : 1e300;
+        return va < vb;
+    };
+    double worst = -std::numeric_limits<double>::infinity(),
+           least = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < out.gridCount; ++k) {
+        if (better(k, start)) start = k;
+        if (std::isfinite(out.evaluations[k].objective)) {
+            worst = std::max(worst, out.evaluations[k].objective);
+            least = std::min(least, out.evaluations[k].objective);
+        }
+    }
+    if (options.maxRefine > 0) {
+        Refinement r{&box, &evaluate, &out, {}, {}, 0};
+        r.failedObjective = std::isfinite(worst) ? worst + (worst - least) : 0.0;
+        nlopt::opt opt(nlopt::LN_COBYLA, unsigned(n));
+        opt.set_lower_bounds(std::vector<double>(n, 0.0));
+        opt.set_upper_bounds(std::vector<double>(n, 1.0));
+        opt.set_min_objective(objectiveOf, &r);
+        opt.add_inequality_constraint(violationOf, &r, 0.0);
+        opt.set_xtol_abs(options.finalStep);
+        opt.set_maxeval(options.maxRefine);
+        opt.set_initial_step(options.initialStep);
+        std::vector<double> u = units[start];
+        double f = 0;
+        try {
+            const nlopt::result code = opt.optimize(u, f);
+            switch (code) {
+                case nlopt::XTOL_REACHED:
+                    out.refineStatus = "COBYLA: steps below the final step";
+                    break;
+                case nlopt::MAXEVAL_REACHED:
+                    out.refineStatus = "COBYLA: evaluation budget used";
+                    break;
+                default:
+                    out.refineStatus = "COBYLA: ended with code " + std::to_string(int(code));
+            }
+        } catch (const nlopt::roundoff_limited&) {
+            out.refineStatus = "COBYLA: limited by roundoff";
+        } catch (const std::runtime_error& e) {
+            out.refineStatus = std::string("COBYLA: ") + e.what();
+        }
+    } else {
+        out.refineStatus = "no refinement";
+    }
+    for (int k = 0; k < int(out.evaluations.size()); ++k)
+        if (feasible(out.evaluations[k]) &&
+            (out.best < 0 || out.evaluations[k].objective < out.evaluations[out.best].objective))
+            out.best = k;
+    return out;
+}
+
+}  // namespace handexo
