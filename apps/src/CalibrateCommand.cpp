@@ -18,7 +18,7 @@ void addCalibrateCommand(CLI::App& app) {
         std::string study, session, fit, out, signals, motion;
         std::vector<std::string> settings;
         int jobs = 1, cycles = 3, maxIterations = 30;
-        double sdFloor = 0.1;
+        double sdFloor = 0.1, accuracy = 1e-7;
         bool keepRange = false, quiet = false;
     };
     auto o = std::make_shared<Options>();
@@ -50,6 +50,11 @@ void addCalibrateCommand(CLI::App& app) {
                     "weights use max(SD, this x the signal's mean SD)")
         ->check(CLI::Range(1e-6, 10.0))
         ->capture_default_str();
+    cmd->add_option("--accuracy", o->accuracy,
+                    "integrator accuracy of the runs (0: the study's); finite differences need "
+                    "runs smooth in their parameters")
+        ->check(CLI::Range(0.0, 1e-2))
+        ->capture_default_str();
     cmd->add_option("--max-iterations", o->maxIterations, "solver iterations")
         ->check(CLI::Range(1, 1000))
         ->capture_default_str();
@@ -69,6 +74,7 @@ void addCalibrateCommand(CLI::App& app) {
         settings.fitRange = !o->keepRange;
         settings.cycles = o->cycles;
         settings.sdFloor = o->sdFloor;
+        settings.accuracy = o->accuracy;
         settings.jobs = o->jobs;
         settings.solver.maxIterations = o->maxIterations;
         const signal::SessionCurves session = signal::readSessionCurves(o->session);

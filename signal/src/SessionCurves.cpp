@@ -5,6 +5,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include <Eigen/Dense>
+
 #include "handexo/base/Diagnostics.h"
 #include "handexo/signal/Cycles.h"
 #include "handexo/signal/Interpolation.h"
@@ -114,19 +116,36 @@ SessionCurves simulatedCurves(const Table& simulation, const std::string& simula
     const std::vector<double> grid = uniformGrid(device.time.front(), device.time.back(), p.rate);
     const std::vector<double> position = processPosition(device, grid, p);
 
-    // full extensions, refined between samples: where the angle's rate, linearly interpolated,
-    // changes sign next to the detected sample (a continuous function of the run)
+    // full extensions, refined between samples: the vertex of a parabola fitted by weighted
+    // least squares over +-0.1 s round it (biweight weights centred on the vertex itself, found
+    // by iteration), a continuous function of the run that averages out its small ripples
     const std::vector<std::size_t> found = fullExtensions(position, p.rate, session.extensionAt, p);
-    const std::vector<double> rate = gradient(position, 1 / p.rate);
-    const double towards = session.extensionAt == "min" ? 1.0 : -1.0;  // rate sign after it
+    const double window = 0.1;
     std::vector<double> starts, atStart;
     for (std::size_t i : found) {
-        if (i < 2 || i + 2 >= position.size()) continue;
-        std::size_t k = towards * rate[i] < 0 ? i : i - 1;  // the crossing lies in [k, k + 1]
-        const double a = towards * rate[k], b = towards * rate[k + 1];
-        const double f = a < 0 && b >= 0 ? a / (a - b) : (a >= 0 ? 0.0 : 1.0);
-        starts.push_back(grid[k] + f / p.rate);
-        atStart.push_back(position[k] + f * (position[k + 1] - position[k]));
+        double centre = grid[i], value = position[i];
+        if (grid[i] - grid.front() < window || grid.back() - grid[i] < window) continue;
+        for (int iteration = 0; iteration < 4; ++iteration) {
+            // fit x = c0 + c1 s + c2 s^2, s = t - centre
+            Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+            Eigen::Vector3d y = Eigen::Vector3d::Zero();
+            const auto lo = std::size_t(std::max(0.0, std::floor((centre - window - grid.front()) * p.rate)));
+            for (std::size_t k = lo; k < grid.size() && grid[k] <= centre + window; ++k) {
+                const double sk = grid[k] - centre, u = sk / window;
+                if (std::abs(u) >= 1) continue;
+                const double weight = (1 - u * u) * (1 - u * u);
+                const Eigen::Vector3d row(1, sk, sk * sk);
+                A += weight * row * row.transpose();
+                y += weight * row * position[k];
+            }
+            const Eigen::Vector3d c = A.ldlt().solve(y);
+            if (!(std::abs(c[2]) > 0)) break;
+            const double shift = std::clamp(-c[1] / (2 * c[2]), -0.5 * window, 0.5 * window);
+            centre += shift;
+            value = c[0] - c[1] * c[1] / (4 * c[2]);
+        }
+        starts.push_back(centre);
+        atStart.push_back(value);
     }
     if (starts.size() < 2)
         throw InputError(SourceLocation{simulationName, 0}, "", "",

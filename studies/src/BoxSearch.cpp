@@ -11,6 +11,8 @@ namespace handexo {
 namespace {
 
 double toBox(const BoxDimension& d, double u) {
+    if (u <= 0) return d.lower;
+    if (u >= 1) return d.upper;
     return d.log ? std::exp(std::log(d.lower) + u * (std::log(d.upper) - std::log(d.lower)))
                  : d.lower + u * (d.upper - d.lower);
 }

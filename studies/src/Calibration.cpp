@@ -101,6 +101,8 @@ CalibrationResult calibrate(const ModelSpec& study, const std::string& studyFile
                   {motion.name, "cycles", std::to_string(settings.cycles)},
                   {studyElement.name, "duration",
                    exactText(start + settings.cycles * session.cycleDuration)}};
+    if (settings.accuracy > 0)
+        out.motion.push_back({studyElement.name, "accuracy", exactText(settings.accuracy)});
 
     std::vector<StudyParameter> parameters = settings.parameters;
     if (settings.fitRange) {

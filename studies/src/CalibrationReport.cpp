@@ -89,7 +89,7 @@ nlohmann::json calibrationJson(const CalibrationResult& r) {
                     {"mean_cycle_duration_s", r.session.cycleDuration}};
     nlohmann::json motion = nlohmann::json::array();
     for (const auto& s : r.motion) motion.push_back(s.text());
-    j["runs_used"] = motion;
+    j["run_settings"] = motion;
     j["study"] = r.studyFile;
     return j;
 }

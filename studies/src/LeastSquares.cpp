@@ -299,7 +299,7 @@ ParameterStatistics calcParameterStatistics(const Eigen::MatrixXd& J,
         for (Eigen::Index i = 0; i < n; ++i)
             for (Eigen::Index j = 0; j < n; ++j)
                 if (i != j && std::abs(V(i, k)) > 1e-3 && std::abs(V(j, k)) > 1e-3)
-                    s.correlation(i, j) = V(i, k) * V(j, k) > 0 ? -1.0 : 1.0;
+                    s.correlation(i, j) = V(i, k) * V(j, k) > 0 ? 1.0 : -1.0;
     }
     return s;
 }

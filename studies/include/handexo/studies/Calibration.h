@@ -14,7 +14,7 @@
 /// Signals: every one both have (motor_angle deg, motor_speed deg/s, force_x/y/z N; EMG
 /// envelopes are not activations and are left out), or those named. Bounded nonlinear least
 /// squares (LeastSquares.h: Ipopt, Gauss-Newton Hessian, forward differences of whole runs, each
-/// batch on RunBatch's threads).
+/// batch on RunBatch's threads), the runs at a tight integrator accuracy (`accuracy`).
 ///
 /// \par What it writes (writeCalibration)
 /// `calibration.xml`, an overlay of `<set>`s (XmlModel.h) that the study includes after its
@@ -43,6 +43,12 @@ struct CalibrationSettings {
     bool fitRange = true;   ///< fit the motion's amplitude (added as MOTION.amplitude_deg)
     int cycles = 3;         ///< simulated cycles (the first from rest and the last are cut off)
     double sdFloor = 0.1;   ///< SD floor as a fraction of the signal's mean SD
+    /// Study accuracy of the calibration's runs (0: the study's own). Finite differences need
+    /// runs that are smooth in their parameters: at the studies' 1e-3, CPodes changes its step
+    /// sequence with them and the motor angle ripples by ~1e-5 rad from one value to the next,
+    /// as much as a 1e-3 relative step changes it; at 1e-7 the ripple is ~3e-8 rad (measured on
+    /// the passive study, motor.damping steps of 1e-5), at three times the cost of a run.
+    double accuracy = 1e-7;
     int jobs = 1;           ///< threads for the runs
     LeastSquaresOptions solver;
 };
