@@ -108,15 +108,13 @@ public:
                                Number, Number, Number, Number, Number, Number, Index,
                                const Ipopt::IpoptData*,
                                Ipopt::IpoptCalculatedQuantities*) override {
-        // the objective here is Ipopt's scaled one; stop once it no longer moves
-        if (iteration >= 3 && std::abs(objective - m_lastObjective) <=
-                                  1e-7 * std::max(std::abs(objective), 1e-12)) {
-            if (++m_still >= 2) {
-                stationary = true;
-                return false;
-            }
-        } else {
-            m_still = 0;
+        // the objective here is Ipopt's scaled one; stop once an iteration no longer lowers it
+        // by a relative 1e-5 (finite differences of runs cannot resolve less; Ipopt's own
+        // tests on the gradient would go on searching in the noise)
+        if (iteration >= 2 && std::isfinite(m_lastObjective) &&
+            m_lastObjective - objective <= 1e-5 * std::abs(m_lastObjective)) {
+            stationary = true;
+            return false;
         }
         m_lastObjective = objective;
         return true;
@@ -237,7 +235,6 @@ private:
     Eigen::VectorXd m_r;
     bool m_ok = true;
     double m_lastObjective = kNaN;
-    int m_still = 0;
 };
 
 void setOption(Ipopt::OptionsList& list, const std::string& name, const std::string& value) {
