@@ -15,7 +15,7 @@ void addTuneCommand(CLI::App& app) {
         "tune", "find controller parameters that assist the most while staying calm, with a "
                 "margin, in every scenario");
     struct Options {
-        std::string study, vary, out, objective = "peak_ring_force_z", controller;
+        std::string study, vary, out, objective = "peak_ring_force_z", controller, compare;
         std::vector<std::string> settings, scenarios, across, constraints, gains;
         int jobs = 1, grid = 5, refine = 40;
         double margin = 1.5;
@@ -58,6 +58,9 @@ void addTuneCommand(CLI::App& app) {
     cmd->add_option("--refine", o->refine, "COBYLA evaluations after the grid")
         ->check(CLI::Range(0, 10000))
         ->capture_default_str();
+    cmd->add_option("--compare", o->compare,
+                    "a sweep file whose cases are judged alongside (e.g. "
+                    "models/studies/paper.xml)");
     cmd->add_flag("--quiet", o->quiet, "no messages on success");
     cmd->callback([o] {
         ModelSpec study = readModelFile(o->study, registry());
@@ -86,6 +89,7 @@ void addTuneCommand(CLI::App& app) {
         s.search.gridPoints = o->grid;
         s.search.maxRefine = o->refine;
         s.jobs = o->jobs;
+        if (!o->compare.empty()) s.compare = readSweepFile(o->compare, registry()).cases;
         const TuneResult result = tune(study, o->study, fixed, s, registry());
         std::vector<std::string> warnings;
         writeTune(result, o->out, warnings);

@@ -1,16 +1,21 @@
 #include "handexo/studies/Tuning.h"
 
 #include <chrono>
+#include <filesystem>
+#include <memory>
 #include <cmath>
 #include <limits>
 
 #include "handexo/base/Diagnostics.h"
 #include "handexo/base/Registry.h"
+#include "handexo/base/XmlModel.h"
 #include "handexo/studies/RunBatch.h"
 
 namespace handexo {
 
 namespace {
+
+namespace fs = std::filesystem;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -18,6 +23,13 @@ double numberOf(const Registry& registry, const ComponentSpec& spec, const std::
     const Attribute* a = registry.get(spec.typeName()).attributes->find(name);
     return a ? a->numbers(spec).at(0) : kNaN;
 }
+
+// how a point is checked: the gains scaled, or more samples of sensor delay
+struct Check {
+    std::string name;
+    double gainFactor = 1;
+    int extraSamples = 0;
+};
 
 // a run's violation of one constraint (<= 0: met), and why it is not met
 double violationOf(const SummaryConstraint& c, const nlohmann::json& summary, double threshold,
@@ -50,6 +62,89 @@ double violationOf(const SummaryConstraint& c, const nlohmann::json& summary, do
     }
     if (violation > 0) why = c.text + " fails (" + v.dump() + ")";
     return violation;
+}
+
+// every scenario x check of one point (its settings `point`, its gains' values `gainValues`)
+std::vector<TuneRun> runChecks(const RunBatch& batch, const TuneSettings& s,
+                               const std::vector<SweepSetting>& point,
+                               const std::vector<StudyParameter>& gains,
+                               const std::vector<double>& gainValues,
+                               const std::vector<Check>& checks, double delay, double sampleRate,
+                               double threshold) {
+    const Registry& registry = batch.registry();
+    std::vector<std::vector<SweepSetting>> cases;
+    std::vector<TuneRun> runs;
+    for (std::size_t sc = 0; sc < s.scenarios.size(); ++sc)
+        for (const Check& c : checks) {
+            std::vector<SweepSetting> settings = s.scenarios[sc].settings;
+            settings.insert(settings.end(), point.begin(), point.end());
+            if (c.gainFactor != 1 && !gains.empty()) {
+                std::vector<double> scaled = gainValues;
+                for (auto& v : scaled) v *= c.gainFactor;
+                for (auto& p : parameterSettings(gains, scaled, registry, batch.study()))
+                    settings.push_back(p);
+            }
+            if (c.extraSamples > 0)
+                settings.push_back({s.controller, "delay",
+                                    exactText(delay + c.extraSamples / sampleRate)});
+            cases.push_back(settings);
+            TuneRun r;
+            r.scenario = int(sc);
+            r.check = c.name;
+            runs.push_back(r);
+        }
+    const auto outcomes = batch.run(cases);
+    for (std::size_t k = 0; k < outcomes.size(); ++k) {
+        TuneRun& r = runs[k];
+        r.ok = outcomes[k].ok;
+        r.objective = kNaN;
+        if (!r.ok) {
+            r.error = outcomes[k].error;
+            r.violation = 1;
+            continue;
+        }
+        const nlohmann::json& summary = outcomes[k].run.summary;
+        if (summary.contains(s.objective) && summary[s.objective].is_number())
+            r.objective = summary[s.objective].get<double>();
+        else if (summary.contains(s.objective) && summary[s.objective].is_boolean())
+            r.objective = summary[s.objective].get<bool>();
+        else
+            throw InputError("--objective '" + s.objective +
+                             "': not a number in the runs' summary.json");
+        r.oscillationIndex = summary.value("oscillation_index", kNaN);
+        r.violation = -std::numeric_limits<double>::infinity();
+        for (const auto& c : s.constraints) {
+            std::string why;
+            const double v = violationOf(c, summary, threshold, why);
+            if (v > r.violation) {
+                r.violation = v;
+                if (v > 0) r.error = why;
+            }
+        }
+    }
+    return runs;
+}
+
+// the runs of a point as one evaluation: the worst nominal objective, the worst violation
+TuneEvaluation summarizeRuns(const TuneSettings& s, const std::vector<TuneRun>& runs) {
+    TuneEvaluation e;
+    e.perScenario.assign(s.scenarios.size(), kNaN);
+    e.violation = -std::numeric_limits<double>::infinity();
+    e.objective = s.maximize ? std::numeric_limits<double>::infinity()
+                             : -std::numeric_limits<double>::infinity();
+    for (const TuneRun& r : runs) {
+        if (r.check == "nominal") {
+            e.perScenario[r.scenario] = r.objective;
+            e.objective = std::isnan(r.objective) || std::isnan(e.objective) ? kNaN
+                          : s.maximize ? std::min(e.objective, r.objective)
+                                       : std::max(e.objective, r.objective);
+        }
+        e.violation = std::max(e.violation, r.violation);
+        if (r.violation > 0)
+            e.failing.push_back(s.scenarios[r.scenario].name + ", " + r.check + ": " + r.error);
+    }
+    e.feasible = std::isfinite(e.objective) && e.violation <= 0;
+    return e;
 }
 
 }  // namespace
@@ -125,69 +220,20 @@ TuneResult tune(const ModelSpec& study, const std::string& studyFile,
     const RunBatch batch(study, registry, batchOptions);
 
     // the runs of a point: per scenario nominal, gains x factor, delay + samples
-    struct Check {
-        std::string name;
-        double gainFactor = 1;
-        int extraSamples = 0;
+    auto gainValuesAt = [&](const std::vector<double>& x) {
+        std::vector<double> values;
+        for (const auto& g : gains) {
+            double v = g.valueIn(registry, study);
+            for (std::size_t i = 0; i < s.parameters.size(); ++i)
+                if (s.parameters[i].name() == g.name()) v = x[i];
+            values.push_back(v);
+        }
+        return values;
     };
     auto runsFor = [&](const std::vector<double>& x, const std::vector<Check>& checks,
                        std::vector<TuneRun>& runs) {
-        std::vector<std::vector<SweepSetting>> cases;
-        runs.clear();
-        for (std::size_t sc = 0; sc < s.scenarios.size(); ++sc)
-            for (const Check& c : checks) {
-                std::vector<SweepSetting> settings = s.scenarios[sc].settings;
-                for (auto& p : parameterSettings(s.parameters, x, registry, study))
-                    settings.push_back(p);
-                if (c.gainFactor != 1) {
-                    std::vector<double> scaled;
-                    for (const auto& g : gains) {
-                        double v = g.valueIn(registry, study);
-                        for (std::size_t i = 0; i < s.parameters.size(); ++i)
-                            if (s.parameters[i].name() == g.name()) v = x[i];
-                        scaled.push_back(v * c.gainFactor);
-                    }
-                    for (auto& p : parameterSettings(gains, scaled, registry, study))
-                        settings.push_back(p);
-                }
-                if (c.extraSamples > 0)
-                    settings.push_back({s.controller, "delay",
-                                        exactText(delay + c.extraSamples / out.sampleRate)});
-                cases.push_back(settings);
-                TuneRun r;
-                r.scenario = int(sc);
-                r.check = c.name;
-                runs.push_back(r);
-            }
-        const auto outcomes = batch.run(cases);
-        for (std::size_t k = 0; k < outcomes.size(); ++k) {
-            TuneRun& r = runs[k];
-            r.ok = outcomes[k].ok;
-            r.objective = kNaN;
-            if (!r.ok) {
-                r.error = outcomes[k].error;
-                r.violation = 1;
-                continue;
-            }
-            const nlohmann::json& summary = outcomes[k].run.summary;
-            if (summary.contains(s.objective) && summary[s.objective].is_number())
-                r.objective = summary[s.objective].get<double>();
-            else if (summary.contains(s.objective) && summary[s.objective].is_boolean())
-                r.objective = summary[s.objective].get<bool>();
-            else
-                throw InputError("--objective '" + s.objective +
-                                 "': not a number in the runs' summary.json");
-            r.oscillationIndex = summary.value("oscillation_index", kNaN);
-            r.violation = -std::numeric_limits<double>::infinity();
-            for (const auto& c : s.constraints) {
-                std::string why;
-                const double v = violationOf(c, summary, threshold, why);
-                if (v > r.violation) {
-                    r.violation = v;
-                    if (v > 0) r.error = why;
-                }
-            }
-        }
+        runs = runChecks(batch, s, parameterSettings(s.parameters, x, registry, study), gains,
+                         gainValuesAt(x), checks, delay, out.sampleRate, threshold);
     };
     std::vector<Check> checks{{"nominal"}};
     if (s.margin > 1) checks.push_back({"gains x" + exactText(s.margin), s.margin, 0});
@@ -198,25 +244,8 @@ TuneResult tune(const ModelSpec& study, const std::string& studyFile,
         for (const auto& x : points) {
             std::vector<TuneRun> runs;
             runsFor(x, checks, runs);
-            TuneEvaluation e;
+            TuneEvaluation e = summarizeRuns(s, runs);
             e.x = x;
-            e.perScenario.assign(s.scenarios.size(), kNaN);
-            e.violation = -std::numeric_limits<double>::infinity();
-            e.objective = s.maximize ? std::numeric_limits<double>::infinity()
-                                     : -std::numeric_limits<double>::infinity();
-            for (const TuneRun& r : runs) {
-                if (r.check == "nominal") {
-                    e.perScenario[r.scenario] = r.objective;
-                    e.objective = std::isnan(r.objective) ? kNaN
-                                  : s.maximize ? std::min(e.objective, r.objective)
-                                               : std::max(e.objective, r.objective);
-                }
-                e.violation = std::max(e.violation, r.violation);
-                if (r.violation > 0)
-                    e.failing.push_back(s.scenarios[r.scenario].name + ", " + r.check + ": " +
-                                        r.error);
-            }
-            e.feasible = std::isfinite(e.objective) && e.violation <= 0;
             out.evaluations.push_back(e);
             results.push_back({s.maximize ? -e.objective : e.objective, e.violation});
         }
@@ -254,7 +283,38 @@ TuneResult tune(const ModelSpec& study, const std::string& studyFile,
         out.tuned = fixed;
         for (auto& p : parameterSettings(s.parameters, x, registry, study)) out.tuned.push_back(p);
     }
-    out.runs = batch.runsUsed();
+    // the compared cases, under the same scenarios and checks
+    int otherRuns = 0;
+    for (const SweepCase& c : s.compare) {
+        const bool same = fs::absolute(c.study).lexically_normal() ==
+                          fs::absolute(studyFile).lexically_normal();
+        ModelSpec caseStudy = same ? study : readModelFile(c.study, registry);
+        if (!same)
+            for (const auto& f : fixed)
+                if (caseStudy.find(f.component))
+                    applySweepSetting(registry, caseStudy, f, "--set " + f.text());
+        std::unique_ptr<RunBatch> own;
+        if (!same) own = std::make_unique<RunBatch>(caseStudy, registry, batchOptions);
+        const RunBatch& b = same ? batch : *own;
+        ModelSpec edited = caseStudy;
+        for (const auto& e : c.settings) applySweepSetting(registry, edited, e, c.id);
+        std::vector<StudyParameter> caseGains;
+        std::vector<double> values;
+        for (const auto& g : gains)
+            if (const ComponentSpec* gc = edited.find(g.component);
+                gc && registry.get(gc->typeName()).attributes->find(g.attribute)) {
+                caseGains.push_back(g);
+                values.push_back(g.valueIn(registry, edited));
+            }
+        const auto runs =
+            runChecks(b, s, c.settings, caseGains, values, checks, delay, out.sampleRate, threshold);
+        TuneComparison comparison{c.id, summarizeRuns(s, runs), true};
+        for (const auto& r : runs)
+            if (r.check == "nominal" && r.violation > 0) comparison.calm = false;
+        out.comparisons.push_back(comparison);
+        otherRuns += own ? own->runsUsed() : 0;
+    }
+    out.runs = batch.runsUsed() + otherRuns;
     out.wallSeconds = std::chrono::duration<double>(Clock::now() - wallStart).count();
     return out;
 }

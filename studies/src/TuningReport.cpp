@@ -94,6 +94,19 @@ nlohmann::json tuneJson(const TuneResult& r, const std::string& tunedStudy) {
                    {"refine_evaluations", int(r.evaluations.size()) - r.gridCount},
                    {"refine_status", r.refineStatus}};
     j["evaluations"] = evaluations;
+    nlohmann::json compared = nlohmann::json::array();
+    for (const auto& c : r.comparisons) {
+        nlohmann::json per = nlohmann::json::object();
+        for (std::size_t k = 0; k < s.scenarios.size(); ++k)
+            per[s.scenarios[k].name] = number(c.evaluation.perScenario[k]);
+        compared.push_back({{"case", c.name},
+                            {"objective", number(c.evaluation.objective)},
+                            {"objective_per_scenario", per},
+                            {"calm", c.calm},
+                            {"calm_with_margin", c.evaluation.feasible},
+                            {"failing", c.evaluation.failing}});
+    }
+    j["compared"] = compared;
     j["runs"] = r.runs;
     j["wall_time_s"] = r.wallSeconds;
     j["study_file"] = r.studyFile;
@@ -242,7 +255,27 @@ std::string tuneMarkdown(const TuneResult& r, const std::string& tunedStudy) {
        << " stage). Margin found: calm with the gains x " << r.gainMarginFound;
     if (r.delaySamplesFound >= 0)
         md << " and with " << r.delaySamplesFound << " extra sample(s) of delay";
-    md << " (checked up to x8 and 4 samples).\n\nThe tuned study: `" << tunedStudy
+    md << " (checked up to x8 and 4 samples).\n\n";
+    if (!r.comparisons.empty()) {
+        md << "Beside the compared cases, under the same scenarios (worst case; calm: not "
+              "failing a constraint in any scenario; with margin: also with the gains x "
+           << s.margin << (r.sampleRate > 0 && s.delayCheck ? " and one more sample of delay" : "")
+           << "):\n\n| case | worst " << s.objective << " |";
+        for (const auto& sc : s.scenarios) md << " " << sc.name << " |";
+        md << " calm | with margin |\n|---|---|";
+        for (std::size_t k = 0; k < s.scenarios.size(); ++k) md << "---|";
+        md << "---|---|\n| **tuned** | **" << b.objective << "** |";
+        for (double v : b.perScenario) md << " " << v << " |";
+        md << " yes | yes |\n";
+        for (const auto& c : r.comparisons) {
+            md << "| " << c.name << " | " << c.evaluation.objective << " |";
+            for (double v : c.evaluation.perScenario) md << " " << v << " |";
+            md << " " << (c.calm ? "yes" : "no") << " | " << (c.evaluation.feasible ? "yes" : "no")
+               << " |\n";
+        }
+        md << "\n";
+    }
+    md << "The tuned study: `" << tunedStudy
        << "`. Figure: `tune_map.png`.\n";
     return md.str();
 }

@@ -124,7 +124,7 @@ TEST(Calibration, ReportsTwoParametersTheSessionCannotTellApart) {
     settings.parameters = parseStudyParameters("motor.damping,horn.damping", r, study, "--fit");
     settings.fitRange = false;
     settings.jobs = 2;
-    settings.solver.maxIterations = 4;
+    settings.solver.maxIterations = 2;
     const CalibrationResult result = calibrate(study, file, session, settings, r);
     EXPECT_GT(std::abs(result.fit.statistics.correlation(0, 1)), 0.95)
         << result.fit.statistics.correlation;

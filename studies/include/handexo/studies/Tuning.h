@@ -15,6 +15,11 @@
 /// boundary); for KEY<=V, (value - V) / |V|; a run that fails violates by 1.
 /// The search is BoxSearch.h's: a grid, then COBYLA.
 ///
+/// \par Compared cases
+/// `compare` (a sweep's cases, e.g. the paper's) run under the same scenarios and checks, so that
+/// the tuned point can be set beside them: each case's worst-case objective, whether it is calm
+/// in every scenario, and whether also with the margin.
+///
 /// \par After the search
 /// At the best point, the margin found: the gain factor (`margin` x 1.25^k up to 8) and the
 /// extra samples of delay (up to 4) that stay calm in every scenario.
@@ -53,6 +58,8 @@ struct TuneSettings {
     bool delayCheck = true;          ///< the extra sample of delay, when sampled
     BoxSearchOptions search;
     int jobs = 1;
+    /// cases to judge the same way, for comparison (e.g. readSweepFile(models/studies/paper.xml))
+    std::vector<SweepCase> compare;
 };
 
 /// One run of an evaluation.
@@ -76,6 +83,13 @@ struct TuneEvaluation {
     std::vector<std::string> failing;  ///< "SCENARIO, CHECK: why" for each run that breaks it
 };
 
+/// A compared case, judged as the points were.
+struct TuneComparison {
+    std::string name;
+    TuneEvaluation evaluation;  ///< x empty; feasible: calm with the margin
+    bool calm = false;          ///< its nominal runs meet the constraints in every scenario
+};
+
 struct TuneResult {
     std::string studyFile;
     TuneSettings settings;
@@ -88,6 +102,7 @@ struct TuneResult {
     int delaySamplesFound = -1;  ///< extra samples calm everywhere (-1: not sampled)
     double sampleRate = 0;
     std::vector<SweepSetting> tuned;  ///< the best point's settings
+    std::vector<TuneComparison> comparisons;
     int runs = 0;
     double wallSeconds = 0;
 };
