@@ -11,7 +11,7 @@ HANDEXO_PACKAGES=(
     build-essential cmake pkg-config
     libsimbody-dev coinor-libipopt-dev libeigen3-dev libtinyxml2-dev
     libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
-    gnuplot-nox libmatio-dev
+    gnuplot-nox libmatio-dev libnlopt-cxx-dev
 )
 # and what scripts/test needs beyond them: Open MPI for the MPI build of handexo sweep
 HANDEXO_TEST_PACKAGES=(libopenmpi-dev openmpi-bin)

@@ -78,7 +78,6 @@ void addCalibrateCommand(CLI::App& app) {
         settings.jobs = o->jobs;
         settings.solver.maxIterations = o->maxIterations;
         const signal::SessionCurves session = signal::readSessionCurves(o->session);
-        std::filesystem::create_directories(o->out);
         settings.solver.outputFile = o->out + "/ipopt.log";
         const CalibrationResult result =
             calibrate(study, o->study, session, settings, registry());
