@@ -23,8 +23,9 @@ void addCalibrateCommand(CLI::App& app) {
     };
     auto o = std::make_shared<Options>();
     cmd->add_option("STUDY", o->study, "study file (.xml)")->required();
-    cmd->add_option("--session", o->session,
-                    "a session file (as handexo process reads it) or a folder handexo process wrote")
+    cmd->add_option(
+           "--session", o->session,
+           "a session file (as handexo process reads it) or a folder handexo process wrote")
         ->required();
     cmd->add_option("--fit", o->fit,
                     "parameters to fit, comma-separated: COMPONENT.ATTRIBUTE[.x|.y|.z][:lo..hi] "
@@ -34,7 +35,8 @@ void addCalibrateCommand(CLI::App& app) {
                     "output folder (calibration.xml, calibration.json, report.md, figure)")
         ->required();
     cmd->add_option("--jobs", o->jobs, "threads for the runs")->capture_default_str();
-    cmd->add_option("--set", o->settings, "change a study attribute first: COMPONENT.ATTRIBUTE=VALUE");
+    cmd->add_option("--set", o->settings,
+                    "change a study attribute first: COMPONENT.ATTRIBUTE=VALUE");
     cmd->add_option("--signals", o->signals,
                     "signals to fit, comma-separated (default: every one both have: motor_angle, "
                     "motor_speed, force_x, force_y, force_z)");
@@ -46,8 +48,7 @@ void addCalibrateCommand(CLI::App& app) {
     cmd->add_option("--cycles", o->cycles, "simulated cycles per run (>= 3)")
         ->check(CLI::Range(3, 50))
         ->capture_default_str();
-    cmd->add_option("--sd-floor", o->sdFloor,
-                    "weights use max(SD, this x the signal's mean SD)")
+    cmd->add_option("--sd-floor", o->sdFloor, "weights use max(SD, this x the signal's mean SD)")
         ->check(CLI::Range(1e-6, 10.0))
         ->capture_default_str();
     cmd->add_option("--accuracy", o->accuracy,
@@ -79,8 +80,7 @@ void addCalibrateCommand(CLI::App& app) {
         settings.solver.maxIterations = o->maxIterations;
         const signal::SessionCurves session = signal::readSessionCurves(o->session);
         settings.solver.outputFile = o->out + "/ipopt.log";
-        const CalibrationResult result =
-            calibrate(study, o->study, session, settings, registry());
+        const CalibrationResult result = calibrate(study, o->study, session, settings, registry());
         std::vector<std::string> warnings;
         writeCalibration(result, registry(), o->out, warnings);
         for (const auto& w : warnings) std::cerr << "warning: " << w << '\n';

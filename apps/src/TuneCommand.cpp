@@ -12,8 +12,9 @@ namespace handexo::cli {
 
 void addTuneCommand(CLI::App& app) {
     auto* cmd = app.add_subcommand(
-        "tune", "find controller parameters that assist the most while staying calm, with a "
-                "margin, in every scenario");
+        "tune",
+        "find controller parameters that assist the most while staying calm, with a "
+        "margin, in every scenario");
     struct Options {
         std::string study, vary, out, objective = "peak_ring_force_z", controller, compare;
         std::vector<std::string> settings, scenarios, across, constraints, gains;
@@ -23,8 +24,7 @@ void addTuneCommand(CLI::App& app) {
     };
     auto o = std::make_shared<Options>();
     cmd->add_option("STUDY", o->study, "study file (.xml)")->required();
-    cmd->add_option("--vary", o->vary,
-                    "the box, comma-separated: COMPONENT.ATTRIBUTE:lo..hi[:log]")
+    cmd->add_option("--vary", o->vary, "the box, comma-separated: COMPONENT.ATTRIBUTE:lo..hi[:log]")
         ->required();
     cmd->add_option("--out", o->out,
                     "output folder (tune.json, tuned_study.xml, tune.md, tune_map.png)")
@@ -43,8 +43,7 @@ void addTuneCommand(CLI::App& app) {
                     "scenarios/)");
     cmd->add_option("--across", o->across,
                     "scenarios P:v1,v2,... (P1+P2:v1,v2 sets both); several combine as a grid");
-    cmd->add_option("--margin", o->margin,
-                    "gain factor that must also be calm (1: no margin)")
+    cmd->add_option("--margin", o->margin, "gain factor that must also be calm (1: no margin)")
         ->capture_default_str();
     cmd->add_option("--gains", o->gains,
                     "the gains --margin scales (default: the controller's kp and kd)");
@@ -74,7 +73,8 @@ void addTuneCommand(CLI::App& app) {
         s.parameters = parseStudyParameters(o->vary, registry(), study, "--vary");
         std::vector<std::vector<StudyScenario>> groups;
         std::vector<StudyScenario> files;
-        for (const auto& f : o->scenarios) files.push_back(readScenarioFile(f, o->study, registry()));
+        for (const auto& f : o->scenarios)
+            files.push_back(readScenarioFile(f, o->study, registry()));
         groups.push_back(files);
         for (const auto& a : o->across) groups.push_back(acrossScenarios(a, "--across"));
         s.scenarios = combineScenarios(groups);
@@ -104,8 +104,8 @@ void addTuneCommand(CLI::App& app) {
                 std::cerr << "worst-case " << result.settings.objective << " " << b.objective
                           << "; calm with gains x " << result.gainMarginFound << '\n';
             }
-            std::cerr << result.runs << " runs in " << result.wallSeconds << " s\nwrote "
-                      << o->out << "/tune.json, tuned_study.xml, tune.md, tune_map.png\n";
+            std::cerr << result.runs << " runs in " << result.wallSeconds << " s\nwrote " << o->out
+                      << "/tune.json, tuned_study.xml, tune.md, tune_map.png\n";
         }
     });
 }

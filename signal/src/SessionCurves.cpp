@@ -1,11 +1,10 @@
 #include "handexo/signal/SessionCurves.h"
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-
-#include <Eigen/Dense>
 
 #include "handexo/base/Diagnostics.h"
 #include "handexo/signal/Cycles.h"
@@ -61,7 +60,8 @@ SessionCurves readSessionCurves(const std::string& path) {
         return sessionCurves(session, settings, path);
     }
     // a folder written by handexo process
-    const std::string cyclesFile = path + "/cycles.csv", summaryFile = path + "/session_summary.json";
+    const std::string cyclesFile = path + "/cycles.csv",
+                      summaryFile = path + "/session_summary.json";
     for (const auto& f : {cyclesFile, summaryFile})
         if (!fs::exists(f))
             throw InputError(SourceLocation{path, 0}, "", "",
@@ -129,7 +129,8 @@ SessionCurves simulatedCurves(const Table& simulation, const std::string& simula
             // fit x = c0 + c1 s + c2 s^2, s = t - centre
             Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
             Eigen::Vector3d y = Eigen::Vector3d::Zero();
-            const auto lo = std::size_t(std::max(0.0, std::floor((centre - window - grid.front()) * p.rate)));
+            const auto lo =
+                std::size_t(std::max(0.0, std::floor((centre - window - grid.front()) * p.rate)));
             for (std::size_t k = lo; k < grid.size() && grid[k] <= centre + window; ++k) {
                 const double sk = grid[k] - centre, u = sk / window;
                 if (std::abs(u) >= 1) continue;

@@ -64,8 +64,9 @@ BoxSearchResult searchBox(const std::vector<BoxDimension>& box, const BoxEvaluat
     if (n == 0) throw std::invalid_argument("searchBox: no dimension");
     for (const auto& d : box)
         if (!(d.lower < d.upper) || (d.log && !(d.lower > 0)) || !std::isfinite(d.upper))
-            throw std::invalid_argument("searchBox: each dimension needs lower < upper, finite "
-                                        "(and lower > 0 on a log scale)");
+            throw std::invalid_argument(
+                "searchBox: each dimension needs lower < upper, finite "
+                "(and lower > 0 on a log scale)");
     if (options.gridPoints < 2 || options.maxRefine < 0)
         throw std::invalid_argument("searchBox: gridPoints >= 2 and maxRefine >= 0 expected");
     BoxSearchResult out;
@@ -144,10 +145,44 @@ BoxSearchResult searchBox(const std::vector<BoxDimension>& box, const BoxEvaluat
     } else {
         out.refineStatus = "no refinement";
     }
-    for (int k = 0; k < int(out.evaluations.size()); ++k)
-        if (feasible(out.evaluations[k]) &&
-            (out.best < 0 || out.evaluations[k].objective < out.evaluations[out.best].objective))
-            out.best = k;
+    auto bestFeasible = [&] {
+        int best = -1;
+        for (int k = 0; k < int(out.evaluations.size()); ++k)
+            if (feasible(out.evaluations[k]) &&
+                (best < 0 || out.evaluations[k].objective < out.evaluations[best].objective))
+                best = k;
+        return best;
+    };
+    out.best = bestFeasible();
+
+    // COBYLA ends on the constraint, often a little outside it: bisect the segment from the best
+    // feasible point to the least violating better point it found, for the last feasible point
+    int target = -1;
+    if (out.best >= 0)
+        for (int k = out.gridCount; k < int(out.evaluations.size()); ++k) {
+            const BoxEvaluation& e = out.evaluations[k];
+            if (feasible(e) || !std::isfinite(e.objective) ||
+                e.objective >= out.evaluations[out.best].objective)
+                continue;
+            if (target < 0 || e.violation < out.evaluations[target].violation) target = k;
+        }
+    if (target >= 0 && options.boundarySteps > 0) {
+        const std::vector<double> a = out.points[out.best], b = out.points[target];
+        double lo = 0, hi = 1;
+        for (int step = 0; step < options.boundarySteps; ++step) {
+            const double t = 0.5 * (lo + hi);
+            std::vector<double> x(n);
+            for (std::size_t i = 0; i < n; ++i)
+                x[i] = box[i].log ? std::exp(std::log(a[i]) + t * (std::log(b[i]) - std::log(a[i])))
+                                  : a[i] + t * (b[i] - a[i]);
+            const BoxEvaluation e = evaluate({x}).at(0);
+            out.points.push_back(x);
+            out.evaluations.push_back(e);
+            out.stages.push_back("boundary");
+            (feasible(e) ? lo : hi) = t;
+        }
+        out.best = bestFeasible();
+    }
     return out;
 }
 

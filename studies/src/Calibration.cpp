@@ -71,7 +71,8 @@ std::vector<double> residuals(const signal::SessionCurves& sim, const signal::Se
 }  // namespace
 
 std::string overlayXml(const std::vector<SweepSetting>& settings, const std::string& comment) {
-    std::string xml = "<?xml version=\"1.0\"?>\n<!-- " + comment + " -->\n<handexo version=\"1\">\n";
+    std::string xml =
+        "<?xml version=\"1.0\"?>\n<!-- " + comment + " -->\n<handexo version=\"1\">\n";
     for (const auto& s : settings)
         xml += "  <set parameter=\"" + s.parameter() + "\" value=\"" + s.value + "\"/>\n";
     return xml + "</handexo>\n";
@@ -90,11 +91,11 @@ CalibrationResult calibrate(const ModelSpec& study, const std::string& studyFile
     const ComponentSpec& motion = findMotion(study, settings.motion, registry, studyFile);
     const ComponentSpec& studyElement = findStudyElement(study, studyFile);
     if (!(session.cycleDuration > 0))
-        throw InputError(SourceLocation{session.source, 0}, "", "",
-                         "has no mean cycle duration");
+        throw InputError(SourceLocation{session.source, 0}, "", "", "has no mean cycle duration");
     if (settings.cycles < 3)
-        throw InputError("calibration: --cycles must be at least 3 (the first and last "
-                         "simulated cycles are cut off)");
+        throw InputError(
+            "calibration: --cycles must be at least 3 (the first and last "
+            "simulated cycles are cut off)");
     const double start = attributeNumber(registry, motion, "start_time");
     const std::string period = exactText(session.cycleDuration);
     out.motion = {{motion.name, "period", period},
@@ -143,7 +144,9 @@ CalibrationResult calibrate(const ModelSpec& study, const std::string& studyFile
                              "': a simulation has motor_angle, motor_speed, force_x, force_y, "
                              "force_z");
         const int k = session.find(n);
-        if (k < 0) throw InputError(SourceLocation{session.source, 0}, "", "", "has no signal '" + n + "'");
+        if (k < 0)
+            throw InputError(SourceLocation{session.source, 0}, "", "",
+                             "has no signal '" + n + "'");
         double meanSd = 0;
         for (double v : session.std[k]) meanSd += v / session.std[k].size();
         if (!(meanSd > 0))
@@ -221,7 +224,8 @@ CalibrationResult calibrate(const ModelSpec& study, const std::string& studyFile
             ss += (a[j] - b[j]) * (a[j] - b[j]);
             total += (b[j] - mean) * (b[j] - mean);
         }
-        out.signals.push_back({names[k], std::sqrt(ss / b.size()), total > 0 ? 1 - ss / total : kNaN});
+        out.signals.push_back(
+            {names[k], std::sqrt(ss / b.size()), total > 0 ? 1 - ss / total : kNaN});
     }
     // the motion's period and the study's duration, not the calibration's repetitions
     const double cycles = attributeNumber(registry, motion, "cycles");
@@ -229,8 +233,8 @@ CalibrationResult calibrate(const ModelSpec& study, const std::string& studyFile
     const double oldPeriod = attributeNumber(registry, motion, "period");
     std::vector<SweepSetting> motionOverlay{{motion.name, "period", period}};
     if (cycles > 0 && std::abs(duration - (start + cycles * oldPeriod)) < 1e-9)
-        motionOverlay.push_back({studyElement.name, "duration",
-                                 exactText(start + cycles * session.cycleDuration)});
+        motionOverlay.push_back(
+            {studyElement.name, "duration", exactText(start + cycles * session.cycleDuration)});
     out.overlay = parameterSettings(parameters, out.values, registry, study);
     out.overlay.insert(out.overlay.end(), motionOverlay.begin(), motionOverlay.end());
     for (std::size_t i = 0; i < parameters.size(); ++i) {

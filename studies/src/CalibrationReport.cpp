@@ -52,12 +52,10 @@ nlohmann::json calibrationJson(const CalibrationResult& r) {
     for (std::size_t i = 0; i < r.parameters.size(); ++i) {
         const auto& p = r.parameters[i];
         names.push_back(p.name());
-        j["parameters"][p.name()] = {{"value", r.values[i]},
-                                     {"standard_error", number(st.standardErrors[i])},
-                                     {"start", r.start[i]},
-                                     {"lower", number(p.lower)},
-                                     {"upper", number(p.upper)},
-                                     {"identifiable", bool(st.identifiable[i])}};
+        j["parameters"][p.name()] = {
+            {"value", r.values[i]},     {"standard_error", number(st.standardErrors[i])},
+            {"start", r.start[i]},      {"lower", number(p.lower)},
+            {"upper", number(p.upper)}, {"identifiable", bool(st.identifiable[i])}};
     }
     nlohmann::json matrix = nlohmann::json::array();
     for (int i = 0; i < st.correlation.rows(); ++i) {
@@ -68,8 +66,8 @@ nlohmann::json calibrationJson(const CalibrationResult& r) {
     j["correlation"] = {{"parameters", names}, {"matrix", matrix}};
     nlohmann::json pairs = nlohmann::json::array();
     for (const auto& [a, b] : unidentifiablePairs(r))
-        pairs.push_back({{"parameters", {names[a], names[b]}},
-                         {"correlation", number(st.correlation(a, b))}});
+        pairs.push_back(
+            {{"parameters", {names[a], names[b]}}, {"correlation", number(st.correlation(a, b))}});
     j["not_identifiable"] = pairs;
     for (const auto& s : r.signals)
         j["signals"][s.name] = {
@@ -148,29 +146,31 @@ std::string reportMarkdown(const CalibrationResult& r) {
 
 }  // namespace
 
-void writeCalibration(const CalibrationResult& r, const Registry& registry,
-                      const std::string& dir, std::vector<std::string>& warnings) {
+void writeCalibration(const CalibrationResult& r, const Registry& registry, const std::string& dir,
+                      std::vector<std::string>& warnings) {
     namespace fs = std::filesystem;
     fs::create_directories(dir + "/scenarios");
-    writeFileAtomically(dir + "/calibration.xml",
-                        overlayXml(r.overlay, "handexo calibrate: " + r.studyFile + " fitted to " +
-                                                  r.session.source +
-                                                  ". Include it after the study's components."));
+    writeFileAtomically(
+        dir + "/calibration.xml",
+        overlayXml(r.overlay, "handexo calibrate: " + r.studyFile + " fitted to " +
+                                  r.session.source + ". Include it after the study's components."));
     writeFileAtomically(dir + "/calibration.json", calibrationJson(r).dump(2) + "\n");
     writeFileAtomically(dir + "/report.md", reportMarkdown(r));
 
     // the curves, and the figure drawn from them
     std::vector<std::string> columns{"phase"};
     std::vector<const std::vector<double>*> data;
-    signal::Figure figure("calibration", "Session mean +-1 SD (black, grey), simulation at the "
-                                         "start and at the fit", "calibration.csv");
+    signal::Figure figure("calibration",
+                          "Session mean +-1 SD (black, grey), simulation at the "
+                          "start and at the fit",
+                          "calibration.csv");
     figure.columns = 2;
     for (const auto& s : r.signals) {
         const int k = r.session.find(s.name), m = r.atFit.find(s.name);
-        columns.insert(columns.end(), {s.name + "_mean", s.name + "_std", "start_" + s.name,
-                                       "fit_" + s.name});
-        data.insert(data.end(), {&r.session.mean[k], &r.session.std[k], &r.atStart.mean[m],
-                                 &r.atFit.mean[m]});
+        columns.insert(columns.end(),
+                       {s.name + "_mean", s.name + "_std", "start_" + s.name, "fit_" + s.name});
+        data.insert(data.end(),
+                    {&r.session.mean[k], &r.session.std[k], &r.atStart.mean[m], &r.atFit.mean[m]});
         figure.panels.push_back({s.name + " (" + unitOf(s.name) + ")",
                                  s.name + "_mean",
                                  s.name + "_std",

@@ -86,8 +86,8 @@ public:
         return true;
     }
 
-    bool eval_h(Index n, const Number* z, bool, Number objFactor, Index, const Number*, bool,
-                Index, Index* rows, Index* cols, Number* values) override {
+    bool eval_h(Index n, const Number* z, bool, Number objFactor, Index, const Number*, bool, Index,
+                Index* rows, Index* cols, Number* values) override {
         if (!values) {
             Index k = 0;
             for (Index i = 0; i < n; ++i)
@@ -120,8 +120,8 @@ public:
         return true;
     }
 
-    void finalize_solution(Ipopt::SolverReturn, Index, const Number*, const Number*,
-                           const Number*, Index, const Number*, const Number*, Number,
+    void finalize_solution(Ipopt::SolverReturn, Index, const Number*, const Number*, const Number*,
+                           Index, const Number*, const Number*, Number,
                            const Ipopt::IpoptData* data,
                            Ipopt::IpoptCalculatedQuantities*) override {
         iterations = data ? data->iter_count() : 0;
@@ -306,8 +306,9 @@ LeastSquaresResult solveLeastSquares(const LeastSquaresProblem& problem,
     const std::size_t n = problem.start.size();
     if (n == 0 || problem.lower.size() != n || problem.upper.size() != n ||
         problem.scale.size() != n || !problem.residuals)
-        throw std::invalid_argument("least squares: start, lower, upper, scale need one entry "
-                                    "per parameter, and residuals a function");
+        throw std::invalid_argument(
+            "least squares: start, lower, upper, scale need one entry "
+            "per parameter, and residuals a function");
     for (std::size_t i = 0; i < n; ++i)
         if (!(problem.lower[i] <= problem.start[i] && problem.start[i] <= problem.upper[i]) ||
             !(problem.scale[i] > 0))
@@ -334,7 +335,8 @@ LeastSquaresResult solveLeastSquares(const LeastSquaresProblem& problem,
         setOption(list, "honor_original_bounds", std::string("yes"));
         if (app->Initialize("") != Ipopt::Solve_Succeeded)
             throw std::invalid_argument("least squares: Ipopt rejects the options");
-        if (!options.outputFile.empty()) app->OpenOutputFile(options.outputFile, Ipopt::J_ITERSUMMARY);  // level 5
+        if (!options.outputFile.empty())
+            app->OpenOutputFile(options.outputFile, Ipopt::J_ITERSUMMARY);  // level 5
         const Ipopt::ApplicationReturnStatus code = app->OptimizeTNLP(Ipopt::GetRawPtr(tnlp));
         out.status = detail::ipoptStatusName(code);
         out.converged = code == Ipopt::Solve_Succeeded ||

@@ -64,7 +64,8 @@ struct RunBatch::Impl {
 
     Impl(ModelSpec s, const Registry& r, RunBatchOptions o)
         : study(std::move(s)), registry(r), options(std::move(o)) {
-        jobs = options.jobs > 0 ? options.jobs : int(std::max(1u, std::thread::hardware_concurrency()));
+        jobs = options.jobs > 0 ? options.jobs
+                                : int(std::max(1u, std::thread::hardware_concurrency()));
         models.resize(jobs);
     }
 

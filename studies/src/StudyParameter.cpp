@@ -68,8 +68,9 @@ std::string StudyParameter::name() const {
 
 double StudyParameter::valueIn(const Registry& registry, const ModelSpec& spec) const {
     const ComponentSpec* c = spec.find(component);
-    if (!c) throw InputError("parameter '" + name() + "': the study has no component '" +
-                             component + "'");
+    if (!c)
+        throw InputError("parameter '" + name() + "': the study has no component '" + component +
+                         "'");
     const Resolved r = resolve(registry, *c, attribute);
     if (!r.attribute)
         throw InputError("parameter '" + name() + "': " + c->typeName() + " has no attribute '" +
@@ -135,7 +136,8 @@ StudyParameter parseStudyParameter(const std::string& text, const Registry& regi
     if (scalar && p.element >= 0)
         return fail(p.attribute + " is one number: drop the ." + std::string(1, 'x' + p.element));
     if (triple && p.element < 0)
-        return fail(p.attribute + " holds three numbers: name one as " + p.attribute + ".x, .y or .z");
+        return fail(p.attribute + " holds three numbers: name one as " + p.attribute +
+                    ".x, .y or .z");
     if (!scalar && !triple)
         return fail(p.attribute + " is " + toString(type) +
                     "; a parameter must be a real number or an element of three");

@@ -18,7 +18,8 @@ std::string trim(const std::string& s) {
 
 std::string escapeXml(const std::string& s) {
     std::string out;
-    for (char c : s) out += c == '"' ? std::string("&quot;") : c == '&' ? "&amp;" : std::string(1, c);
+    for (char c : s)
+        out += c == '"' ? std::string("&quot;") : c == '&' ? "&amp;" : std::string(1, c);
     return out;
 }
 
@@ -32,10 +33,10 @@ StudyScenario readScenarioFile(const std::string& overlay, const std::string& st
     const ModelSpec plain = readModelFile(study, registry);
     // the study, then the overlay, read as one model: the overlay's sets act as they would in
     // a study that includes it
-    const ModelSpec edited = readModelString(
-        "<handexo version=\"1\"><include file=\"" + escapeXml(study) + "\"/><include file=\"" +
-            escapeXml(file) + "\"/></handexo>",
-        registry, file);
+    const ModelSpec edited =
+        readModelString("<handexo version=\"1\"><include file=\"" + escapeXml(study) +
+                            "\"/><include file=\"" + escapeXml(file) + "\"/></handexo>",
+                        registry, file);
     StudyScenario s;
     s.name = fs::path(overlay).stem().string();
     for (std::size_t i = 0; i < edited.size(); ++i) {

@@ -1,10 +1,10 @@
 #include "handexo/studies/Tuning.h"
 
 #include <chrono>
-#include <filesystem>
-#include <memory>
 #include <cmath>
+#include <filesystem>
 #include <limits>
+#include <memory>
 
 #include "handexo/base/Diagnostics.h"
 #include "handexo/base/Registry.h"
@@ -47,8 +47,10 @@ double violationOf(const SummaryConstraint& c, const nlohmann::json& summary, do
         // the flag decides; the index says how far
         const bool flag = v.get<bool>();
         const bool wanted = c.kind == SummaryConstraint::Kind::IsTrue;
-        if (flag == wanted) violation = std::min(violation, 0.0);
-        else violation = std::max(violation, 1e-9);
+        if (flag == wanted)
+            violation = std::min(violation, 0.0);
+        else
+            violation = std::max(violation, 1e-9);
     } else if (c.kind == SummaryConstraint::Kind::IsTrue ||
                c.kind == SummaryConstraint::Kind::IsFalse) {
         const bool wanted = c.kind == SummaryConstraint::Kind::IsTrue;
@@ -85,8 +87,8 @@ std::vector<TuneRun> runChecks(const RunBatch& batch, const TuneSettings& s,
                     settings.push_back(p);
             }
             if (c.extraSamples > 0)
-                settings.push_back({s.controller, "delay",
-                                    exactText(delay + c.extraSamples / sampleRate)});
+                settings.push_back(
+                    {s.controller, "delay", exactText(delay + c.extraSamples / sampleRate)});
             cases.push_back(settings);
             TuneRun r;
             r.scenario = int(sc);
@@ -164,7 +166,8 @@ SummaryConstraint parseSummaryConstraint(const std::string& text, const std::str
     c.key = text.substr(0, at);
     const std::string value = text.substr(at + op.size());
     if (op == "=" && (value == "true" || value == "false")) {
-        c.kind = value == "true" ? SummaryConstraint::Kind::IsTrue : SummaryConstraint::Kind::IsFalse;
+        c.kind =
+            value == "true" ? SummaryConstraint::Kind::IsTrue : SummaryConstraint::Kind::IsFalse;
         return c;
     }
     char* end = nullptr;
@@ -199,13 +202,15 @@ TuneResult tune(const ModelSpec& study, const std::string& studyFile,
     // the controller, its gains, its loop
     if (s.controller.empty()) s.controller = s.parameters.front().component;
     const ComponentSpec* controller = study.find(s.controller);
-    if (!controller) throw InputError("--controller: the study has no component '" + s.controller + "'");
+    if (!controller)
+        throw InputError("--controller: the study has no component '" + s.controller + "'");
     if (s.gains.empty())
         for (const char* g : {"kp", "kd"})
             if (registry.get(controller->typeName()).attributes->find(g))
                 s.gains.push_back(s.controller + "." + g);
     std::vector<StudyParameter> gains;
-    for (const auto& g : s.gains) gains.push_back(parseStudyParameter(g, registry, study, "--gains"));
+    for (const auto& g : s.gains)
+        gains.push_back(parseStudyParameter(g, registry, study, "--gains"));
     out.sampleRate = numberOf(registry, *controller, "sample_rate");
     const double delay = numberOf(registry, *controller, "delay");
     const bool sampled = s.delayCheck && out.sampleRate > 0 && std::isfinite(delay);
@@ -286,8 +291,8 @@ TuneResult tune(const ModelSpec& study, const std::string& studyFile,
     // the compared cases, under the same scenarios and checks
     int otherRuns = 0;
     for (const SweepCase& c : s.compare) {
-        const bool same = fs::absolute(c.study).lexically_normal() ==
-                          fs::absolute(studyFile).lexically_normal();
+        const bool same =
+            fs::absolute(c.study).lexically_normal() == fs::absolute(studyFile).lexically_normal();
         ModelSpec caseStudy = same ? study : readModelFile(c.study, registry);
         if (!same)
             for (const auto& f : fixed)
@@ -306,8 +311,8 @@ TuneResult tune(const ModelSpec& study, const std::string& studyFile,
                 caseGains.push_back(g);
                 values.push_back(g.valueIn(registry, edited));
             }
-        const auto runs =
-            runChecks(b, s, c.settings, caseGains, values, checks, delay, out.sampleRate, threshold);
+        const auto runs = runChecks(b, s, c.settings, caseGains, values, checks, delay,
+                                    out.sampleRate, threshold);
         TuneComparison comparison{c.id, summarizeRuns(s, runs), true};
         for (const auto& r : runs)
             if (r.check == "nominal" && r.violation > 0) comparison.calm = false;

@@ -84,7 +84,8 @@ nlohmann::json tuneJson(const TuneResult& r, const std::string& tunedStudy) {
     for (const auto& c : s.constraints) constraints.push_back(c.text);
     nlohmann::json fixed = nlohmann::json::array();
     for (const auto& f : r.fixed) fixed.push_back(f.text());
-    j["objective"] = {{"key", s.objective}, {"maximize", s.maximize}, {"judged_on", "worst scenario"}};
+    j["objective"] = {
+        {"key", s.objective}, {"maximize", s.maximize}, {"judged_on", "worst scenario"}};
     j["constraints"] = constraints;
     j["scenarios"] = scenarios;
     j["set"] = fixed;
@@ -158,7 +159,8 @@ std::string evaluationsCsv(const TuneResult& r) {
     for (const auto& e : r.evaluations) {
         out << e.stage;
         for (double x : e.x) out << "," << csvNumber(x);
-        for (std::size_t i = 0; i < p.size(); ++i) out << "," << csvNumber(plotCoordinate(p[i], e.x[i]));
+        for (std::size_t i = 0; i < p.size(); ++i)
+            out << "," << csvNumber(plotCoordinate(p[i], e.x[i]));
         out << "," << csvNumber(e.objective) << "," << csvNumber(e.violation) << ","
             << (e.feasible ? 1 : 0);
         for (double o : e.perScenario) out << "," << csvNumber(o);
@@ -218,8 +220,8 @@ std::string mapCommands(const TuneResult& r) {
          "boundary', \\\n"
       << "     'tune_evaluations.csv' using 'plot_0':(column('feasible') > 0 ? NaN : "
          "column('plot_1')) with points pt 2 ps 1.2 lc rgb 'black' title 'not calm', \\\n"
-      << "     '' using 'plot_0':(strcol('stage') eq 'refine' ? column('plot_1') : NaN) with "
-         "points pt 7 ps 0.6 lc rgb '#1b7837' title 'COBYLA evaluations', \\\n"
+      << "     '' using 'plot_0':(strcol('stage') ne 'grid' ? column('plot_1') : NaN) with "
+         "points pt 7 ps 0.6 lc rgb '#1b7837' title 'COBYLA and boundary evaluations', \\\n"
       << "     'tune_best.csv' using 'plot_0':'plot_1' with points pt 3 ps 3 lw 2 lc rgb "
          "'#d62728' title 'best'\n";
     return g.str();
@@ -235,11 +237,11 @@ std::string tuneMarkdown(const TuneResult& r, const std::string& tunedStudy) {
     for (const auto& c : s.constraints) md << " `" << c.text << "`";
     md << " in every scenario, also with the gains (";
     for (const auto& gname : s.gains) md << "`" << gname << "` ";
-    md << ") x " << s.margin << (r.sampleRate > 0 && s.delayCheck ? " and with one more sample of sensor delay" : "")
-       << ".\n\nSearch: a " << s.search.gridPoints << "-point grid per parameter ("
-       << r.gridCount << " points), then NLopt COBYLA (" << r.evaluations.size() - r.gridCount
-       << " points; " << r.refineStatus << "); " << r.runs << " study runs in "
-       << r.wallSeconds << " s.\n\n";
+    md << ") x " << s.margin
+       << (r.sampleRate > 0 && s.delayCheck ? " and with one more sample of sensor delay" : "")
+       << ".\n\nSearch: a " << s.search.gridPoints << "-point grid per parameter (" << r.gridCount
+       << " points), then NLopt COBYLA (" << r.evaluations.size() - r.gridCount << " points; "
+       << r.refineStatus << "); " << r.runs << " study runs in " << r.wallSeconds << " s.\n\n";
     if (r.best < 0) {
         md << "**No point of the box met the constraints in every scenario.**\n";
         return md.str();
@@ -275,8 +277,7 @@ std::string tuneMarkdown(const TuneResult& r, const std::string& tunedStudy) {
         }
         md << "\n";
     }
-    md << "The tuned study: `" << tunedStudy
-       << "`. Figure: `tune_map.png`.\n";
+    md << "The tuned study: `" << tunedStudy << "`. Figure: `tune_map.png`.\n";
     return md.str();
 }
 
@@ -291,13 +292,17 @@ void writeTune(const TuneResult& r, const std::string& dir, std::vector<std::str
             fs::relative(fs::absolute(r.studyFile), fs::absolute(dir)).string();
         std::string xml = "<?xml version=\"1.0\"?>\n<!-- handexo tune: " + r.studyFile +
                           " with the tuned controller (tune.json). Run it with\n"
-                          "       handexo run " + tunedStudy + " --out DIR -->\n"
-                          "<handexo version=\"1\">\n  <include file=\"" + relative + "\"/>\n";
+                          "       handexo run " +
+                          tunedStudy +
+                          " --out DIR -->\n"
+                          "<handexo version=\"1\">\n  <include file=\"" +
+                          relative + "\"/>\n";
         for (const auto& s : r.tuned)
             xml += "  <set parameter=\"" + s.parameter() + "\" value=\"" + s.value + "\"/>\n";
         writeFileAtomically(tunedStudy, xml + "</handexo>\n");
     }
-    writeFileAtomically(dir + "/tune.json", tuneJson(r, r.best >= 0 ? tunedStudy : "").dump(2) + "\n");
+    writeFileAtomically(dir + "/tune.json",
+                        tuneJson(r, r.best >= 0 ? tunedStudy : "").dump(2) + "\n");
     writeFileAtomically(dir + "/tune.md", tuneMarkdown(r, tunedStudy));
     writeFileAtomically(dir + "/tune_evaluations.csv", evaluationsCsv(r));
     if (r.settings.parameters.size() > 2) {
@@ -316,13 +321,15 @@ void writeTune(const TuneResult& r, const std::string& dir, std::vector<std::str
         }
         writeFileAtomically(dir + "/tune_best.csv", best.str());
     }
-    if (r.settings.parameters.size() == 2) writeFileAtomically(dir + "/tune_boundary.csv", boundaryCsv(r));
+    if (r.settings.parameters.size() == 2)
+        writeFileAtomically(dir + "/tune_boundary.csv", boundaryCsv(r));
     const std::string commands = mapCommands(r);
     const std::string script =
         "# the tuning map; drawn by handexo tune from the CSV files here\n"
         "set terminal pngcairo size 1000,700 font 'sans,10' noenhanced\nset output "
         "'tune_map.png'\n" +
-        commands + "set terminal svg size 1000,700 font 'sans,10' noenhanced\nset output 'tune_map.svg'\n" +
+        commands +
+        "set terminal svg size 1000,700 font 'sans,10' noenhanced\nset output 'tune_map.svg'\n" +
         commands + "unset output\n";
     writeFileAtomically(dir + "/tune_map.gp", script);
     std::string why;

@@ -41,9 +41,9 @@ TEST(TuneCommand, BadInputIsExitTwoWithTheReasonAndWritesNothing) {
     const auto dir = testScratch("handexo_cli_tune");
     const std::string out = (dir / "out").string();
     auto run = [&](const std::string& args) {
-        return runHandexo("tune " + modelFile("studies/paper_admittance.xml") + " --out " + out +
-                              " " + args,
-                          dir);
+        return runHandexo(
+            "tune " + modelFile("studies/paper_admittance.xml") + " --out " + out + " " + args,
+            dir);
     };
     CommandResult r = run("--vary controller.m");
     EXPECT_EQ(r.code, 2);

@@ -1,10 +1,9 @@
-#include "handexo/signal/SessionCurves.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 
+#include "handexo/signal/SessionCurves.h"
 #include "handexo/signal/SessionData.h"
 #include "handexo/signal/SessionOutput.h"
 
@@ -52,7 +51,8 @@ TEST(SessionCurves, AProcessedFolderReadsBackAsTheSession) {
     EXPECT_EQ(folder.processing.position_cutoff, direct.processing.position_cutoff);
     for (std::size_t k = 0; k < direct.names.size(); ++k)
         for (int j = 0; j < direct.points(); ++j)
-            EXPECT_NEAR(folder.mean[k][j], direct.mean[k][j], 1e-12 + 1e-12 * std::abs(direct.mean[k][j]));
+            EXPECT_NEAR(folder.mean[k][j], direct.mean[k][j],
+                        1e-12 + 1e-12 * std::abs(direct.mean[k][j]));
 }
 
 TEST(SessionCurves, ASimulationWithoutTwoFullExtensionsIsRejected) {

@@ -1,8 +1,8 @@
-#include "handexo/studies/BoxSearch.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
+
+#include "handexo/studies/BoxSearch.h"
 
 namespace handexo {
 namespace {
@@ -36,11 +36,26 @@ TEST(BoxSearch, ConvergesToTheKnownOptimumOnTheConstraint) {
     // the grid came first, as one batch
     EXPECT_EQ(r.gridCount, 25);
     EXPECT_EQ(r.stages.front(), "grid");
-    EXPECT_EQ(r.stages.back(), "refine");
+    EXPECT_EQ(r.stages[25], "refine");
     EXPECT_EQ(batches, 1 + int(r.points.size()) - 25);
     // the grid's corners are the box's
     EXPECT_DOUBLE_EQ(r.points[0][0], 0.1);
     EXPECT_DOUBLE_EQ(r.points[24][1], 10);
+}
+
+TEST(BoxSearch, ABoundaryOptimumIsApproachedFromInside) {
+    // minimise -x subject to x <= 0.61803: the least feasible objective is at the boundary
+    const std::vector<BoxDimension> box{{0, 1, false}};
+    const BoxEvaluator evaluate = [](const std::vector<std::vector<double>>& points) {
+        std::vector<BoxEvaluation> out;
+        for (const auto& x : points) out.push_back({-x[0], x[0] - 0.61803});
+        return out;
+    };
+    BoxSearchOptions options{3, 12, 0.1, 1e-2, 8};
+    const BoxSearchResult r = searchBox(box, evaluate, options);
+    ASSERT_GE(r.best, 0);
+    EXPECT_LE(r.points[r.best][0], 0.61803);
+    EXPECT_NEAR(r.points[r.best][0], 0.61803, 0.02);
 }
 
 TEST(BoxSearch, FailedAndInfeasiblePointsAreNeverBest) {
@@ -51,15 +66,15 @@ TEST(BoxSearch, FailedAndInfeasiblePointsAreNeverBest) {
             out.push_back(x[0] < 0.3 ? BoxEvaluation{NAN, 1} : BoxEvaluation{-x[0], x[0] - 0.8});
         return out;
     };
-    const BoxSearchResult r = searchBox(box, evaluate, {5, 30, 0.1, 1e-6});
+    const BoxSearchResult r = searchBox(box, evaluate, {5, 30, 0.1, 1e-6, 6});
     ASSERT_GE(r.best, 0);
     EXPECT_NEAR(r.points[r.best][0], 0.8, 1e-3);
-    const BoxSearchResult none = searchBox(
-        box,
-        [](const std::vector<std::vector<double>>& points) {
-            return std::vector<BoxEvaluation>(points.size(), BoxEvaluation{1, 1});
-        },
-        {3, 5, 0.1, 1e-3});
+    const BoxSearchResult none =
+        searchBox(box,
+                  [](const std::vector<std::vector<double>>& points) {
+                      return std::vector<BoxEvaluation>(points.size(), BoxEvaluation{1, 1});
+                  },
+                  {3, 5, 0.1, 1e-3, 6});
     EXPECT_EQ(none.best, -1);
     EXPECT_THROW(searchBox({{1, 0, false}}, evaluate), std::invalid_argument);
     EXPECT_THROW(searchBox({{0, 1, true}}, evaluate), std::invalid_argument);

@@ -1,5 +1,3 @@
-#include "handexo/studies/Calibration.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +8,7 @@
 
 #include "StudyTestUtil.h"
 #include "handexo/signal/SessionSynthesis.h"
+#include "handexo/studies/Calibration.h"
 #include "handexo/studies/HybridStudy.h"
 
 namespace handexo {
@@ -39,8 +38,8 @@ signal::SessionCurves recordSession(const ModelSpec& study, const std::vector<Sw
     const signal::SynthesizedSession session = signal::synthesizeSession(run.table, "run", s);
     fs::create_directories(dir);
     writeCsv(session.device, (dir / "device.csv").string());
-    std::ofstream(dir / "session.xml")
-        << test::modelXml("<Session name=\"session\" device=\"device.csv\" position_unit=\"ticks\"/>");
+    std::ofstream(dir / "session.xml") << test::modelXml(
+        "<Session name=\"session\" device=\"device.csv\" position_unit=\"ticks\"/>");
     return signal::readSessionCurves((dir / "session.xml").string());
 }
 
@@ -66,8 +65,8 @@ TEST(Calibration, RecoversTheMotorDampingRingStationAndMcpRangeOfASession) {
 
     // from the shipped values (0.104, 0.05803 m, 25 deg)
     CalibrationSettings settings;
-    settings.parameters = parseStudyParameters("motor.damping,index_ring.ring_location.x", r,
-                                               study, "--fit");
+    settings.parameters =
+        parseStudyParameters("motor.damping,index_ring.ring_location.x", r, study, "--fit");
     settings.jobs = 2;
     const CalibrationResult result = calibrate(study, kPassive, session, settings, r);
     ASSERT_EQ(result.parameters.size(), 3u);
@@ -79,8 +78,8 @@ TEST(Calibration, RecoversTheMotorDampingRingStationAndMcpRangeOfASession) {
         EXPECT_TRUE(error <= 0.05 * truth[i] || error <= 2 * se)
             << result.parameters[i].name() << " = " << result.values[i] << " +- " << se
             << ", truth " << truth[i];
-        std::cout << result.parameters[i].name() << ": fitted " << result.values[i] << " +- "
-                  << se << ", truth " << truth[i] << " (" << 100 * error / truth[i] << " %)\n";
+        std::cout << result.parameters[i].name() << ": fitted " << result.values[i] << " +- " << se
+                  << ", truth " << truth[i] << " (" << 100 * error / truth[i] << " %)\n";
     }
     EXPECT_TRUE(result.fit.converged) << result.fit.status;
     EXPECT_LT(result.fit.cost, 0.1 * result.fit.startCost);
@@ -146,8 +145,8 @@ TEST(Calibration, ReportsTwoParametersTheSessionCannotTellApart) {
 TEST(Calibration, InputErrorsNameWhatIsWrong) {
     const Registry r = test::allTypes();
     const ModelSpec study = readModelFile(kPassive, r);
-    signal::SessionCurves one = signal::readSessionCurves(
-        std::string(HANDEXO_MODELS_DIR) + "/sessions/passive_40bpm/session.xml");
+    signal::SessionCurves one = signal::readSessionCurves(std::string(HANDEXO_MODELS_DIR) +
+                                                          "/sessions/passive_40bpm/session.xml");
     CalibrationSettings settings;
     settings.parameters = parseStudyParameters("motor.damping", r, study, "--fit");
     settings.motion = "pip_hold";
@@ -157,13 +156,15 @@ TEST(Calibration, InputErrorsNameWhatIsWrong) {
               std::string::npos);
     settings.motion = "";
     settings.signals = {"EDC"};
-    EXPECT_NE(test::inputErrorOf([&] { calibrate(study, kPassive, one, settings, r); })
-                  .find("--signals 'EDC': a simulation has motor_angle"),
+    EXPECT_NE(test::inputErrorOf([&] {
+                  calibrate(study, kPassive, one, settings, r);
+              }).find("--signals 'EDC': a simulation has motor_angle"),
               std::string::npos);
     settings.signals = {};
     for (auto& sd : one.std) std::fill(sd.begin(), sd.end(), 0.0);
-    EXPECT_NE(test::inputErrorOf([&] { calibrate(study, kPassive, one, settings, r); })
-                  .find("has no spread over its 3 cycle(s)"),
+    EXPECT_NE(test::inputErrorOf([&] {
+                  calibrate(study, kPassive, one, settings, r);
+              }).find("has no spread over its 3 cycle(s)"),
               std::string::npos);
 }
 

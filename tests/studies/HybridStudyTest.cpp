@@ -88,8 +88,8 @@ TEST(HybridStudy, ReducedGearTrainRunsAsTheConstrainedOne) {
         tables.push_back(HybridStudy(model).run(model.initialState()).table);
     }
     ASSERT_EQ(tables[0].rowCount(), tables[1].rowCount());
-    for (const char* column : {"motor_angle", "motor_speed", "ring_force_z", "ring_force_x",
-                               "id_torque_mcp_flexion"}) {
+    for (const char* column :
+         {"motor_angle", "motor_speed", "ring_force_z", "ring_force_x", "id_torque_mcp_flexion"}) {
         const auto& a = tables[0].column(column);
         const auto& b = tables[1].column(column);
         double scale = 0, difference = 0;

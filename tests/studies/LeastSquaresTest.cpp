@@ -1,11 +1,11 @@
-#include "handexo/studies/LeastSquares.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <fstream>
 #include <random>
 #include <sstream>
+
+#include "handexo/studies/LeastSquares.h"
 
 namespace handexo {
 namespace {

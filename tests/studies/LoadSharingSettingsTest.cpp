@@ -1,8 +1,7 @@
-#include "handexo/studies/LoadSharingSettings.h"
-
 #include <gtest/gtest.h>
 
 #include "StudyTestUtil.h"
+#include "handexo/studies/LoadSharingSettings.h"
 
 using namespace handexo;
 
@@ -15,8 +14,8 @@ TEST(LoadSharingSettings, ReadsTheCoordinateList) {
 
 TEST(LoadSharingSettings, DirectSolverNeedsPTwoAndCoordinates) {
     const auto r = test::allTypes();
-    const std::string xml = test::modelXml(
-        "<LoadSharing name=\"ls\" solver=\"direct\" p=\"3\" coordinates=\" \"/>");
+    const std::string xml =
+        test::modelXml("<LoadSharing name=\"ls\" solver=\"direct\" p=\"3\" coordinates=\" \"/>");
     const std::string message =
         test::inputErrorOf([&] { Model m(readModelString(xml, r, "s.xml"), r); });
     EXPECT_NE(message.find("s.xml:2: error: LoadSharing 'ls': coordinates names no coordinate"),

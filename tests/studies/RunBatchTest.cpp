@@ -1,8 +1,7 @@
-#include "handexo/studies/RunBatch.h"
-
 #include <gtest/gtest.h>
 
 #include "StudyTestUtil.h"
+#include "handexo/studies/RunBatch.h"
 
 namespace handexo {
 namespace {
@@ -38,10 +37,12 @@ TEST(RunBatch, RunsOnThreadsAsSeparateRunsOfEditedStudies) {
         EXPECT_DOUBLE_EQ(outcomes[k].run.summary["peak_ring_force_z"].get<double>(),
                          direct.summary["peak_ring_force_z"].get<double>())
             << k;
-        EXPECT_EQ(outcomes[k].run.table.column("ring_force_z"), direct.table.column("ring_force_z"));
+        EXPECT_EQ(outcomes[k].run.table.column("ring_force_z"),
+                  direct.table.column("ring_force_z"));
     }
     EXPECT_EQ(outcomes[2].run.table.rowCount(), 101u);
-    EXPECT_NE(outcomes[0].run.summary["peak_ring_force_z"], outcomes[2].run.summary["peak_ring_force_z"]);
+    EXPECT_NE(outcomes[0].run.summary["peak_ring_force_z"],
+              outcomes[2].run.summary["peak_ring_force_z"]);
 }
 
 TEST(RunBatch, AFailingRunIsRecordedAndABadEditStopsTheBatch) {
@@ -55,11 +56,13 @@ TEST(RunBatch, AFailingRunIsRecordedAndABadEditStopsTheBatch) {
     EXPECT_FALSE(outcomes[0].ok);
     EXPECT_NE(outcomes[0].error.find("Integrator"), std::string::npos) << outcomes[0].error;
     EXPECT_TRUE(outcomes[1].ok);
-    EXPECT_NE(test::inputErrorOf([&] { batch.run({{{"motr", "damping", "1"}}}); })
-                  .find("the study has no component 'motr'; did you mean 'motor'?"),
+    EXPECT_NE(test::inputErrorOf([&] {
+                  batch.run({{{"motr", "damping", "1"}}});
+              }).find("the study has no component 'motr'; did you mean 'motor'?"),
               std::string::npos);
-    EXPECT_NE(test::inputErrorOf([&] { batch.run({{{"motor", "damping", "-1"}}}); })
-                  .find("damping must be >= 0"),
+    EXPECT_NE(test::inputErrorOf([&] {
+                  batch.run({{{"motor", "damping", "-1"}}});
+              }).find("damping must be >= 0"),
               std::string::npos);
 }
 

@@ -1,10 +1,9 @@
-#include "handexo/studies/StudyParameter.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "StudyTestUtil.h"
+#include "handexo/studies/StudyParameter.h"
 
 namespace handexo {
 namespace {
@@ -44,9 +43,9 @@ TEST(StudyParameter, ReadsRangesFromTheAttributeTableOrTheText) {
 }
 
 TEST(StudyParameter, SettingsMergeElementsAndReadBackExactly) {
-    const auto ps = parseStudyParameters(
-        "index_ring.ring_location.z,motor.damping,index_ring.ring_location.x", types(), passive(),
-        "--fit");
+    const auto ps =
+        parseStudyParameters("index_ring.ring_location.z,motor.damping,index_ring.ring_location.x",
+                             types(), passive(), "--fit");
     const auto settings = parameterSettings(ps, {-0.006, 0.1 / 3, 0.06}, types(), passive());
     ASSERT_EQ(settings.size(), 2u);
     // the vector where its first element is named, the other element kept
@@ -62,22 +61,27 @@ TEST(StudyParameter, ErrorsNameTheParameterAndWhatIsExpected) {
     auto error = [](const std::string& text) {
         return test::inputErrorOf([&] { parseStudyParameter(text, types(), passive(), "--fit"); });
     };
-    EXPECT_EQ(error("motr.damping"),
-              "error: --fit 'motr.damping': the study has no component 'motr'; did you mean 'motor'?");
+    EXPECT_EQ(
+        error("motr.damping"),
+        "error: --fit 'motr.damping': the study has no component 'motr'; did you mean 'motor'?");
     EXPECT_EQ(error("motor.dampin"),
               "error: --fit 'motor.dampin': Motor 'motor' has no attribute 'dampin'; did you mean "
               "'damping'?");
-    EXPECT_EQ(error("index_ring.ring_location"),
-              "error: --fit 'index_ring.ring_location': ring_location holds three numbers: name one as "
-              "ring_location.x, .y or .z");
+    EXPECT_EQ(
+        error("index_ring.ring_location"),
+        "error: --fit 'index_ring.ring_location': ring_location holds three numbers: name one as "
+        "ring_location.x, .y or .z");
     EXPECT_EQ(error("motor.damping:-1..1"),
-              "error: --fit 'motor.damping:-1..1': range '-1..1' leaves the attribute's bounds (>= 0 N*m*s/rad)");
-    EXPECT_EQ(error("motor.damping:1..0.5"), "error: --fit 'motor.damping:1..0.5': range '1..0.5': lo must be below hi");
+              "error: --fit 'motor.damping:-1..1': range '-1..1' leaves the attribute's bounds (>= "
+              "0 N*m*s/rad)");
+    EXPECT_EQ(error("motor.damping:1..0.5"),
+              "error: --fit 'motor.damping:1..0.5': range '1..0.5': lo must be below hi");
     EXPECT_EQ(error("motor.damping:log"),
               "error: --fit 'motor.damping:log': range 'log': expected lo..hi (two numbers)");
-    EXPECT_EQ(error("mcp_motion.shape"),
-              "error: --fit 'mcp_motion.shape': shape is text; a parameter must be a real number or an "
-              "element of three");
+    EXPECT_EQ(
+        error("mcp_motion.shape"),
+        "error: --fit 'mcp_motion.shape': shape is text; a parameter must be a real number or an "
+        "element of three");
     EXPECT_EQ(test::inputErrorOf([] {
                   parseStudyParameters("motor.damping,motor.damping", types(), passive(), "--fit");
               }),

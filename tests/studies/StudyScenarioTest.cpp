@@ -1,8 +1,7 @@
-#include "handexo/studies/StudyScenario.h"
-
 #include <gtest/gtest.h>
 
 #include "StudyTestUtil.h"
+#include "handexo/studies/StudyScenario.h"
 
 namespace handexo {
 namespace {
@@ -21,9 +20,12 @@ TEST(StudyScenario, AnOverlayFileBecomesTheEditsItMakes) {
     ASSERT_EQ(s.settings.size(), 2u);
     EXPECT_EQ(s.settings[0].text(), "index_ring.stiffness=1000 20000 20000");
     EXPECT_EQ(s.settings[1].text(), "mcp_motion.period=2");
-    const std::string bad = test::writeTempFile(
-        "handexo_scenario", "bad.xml", test::modelXml("<set parameter=\"motor.damping\" value=\"-1\"/>"));
-    EXPECT_NE(test::inputErrorOf([&] { readScenarioFile(bad, study, r); }).find(bad + ":2: error: Motor 'motor'"),
+    const std::string bad =
+        test::writeTempFile("handexo_scenario", "bad.xml",
+                            test::modelXml("<set parameter=\"motor.damping\" value=\"-1\"/>"));
+    EXPECT_NE(test::inputErrorOf([&] {
+                  readScenarioFile(bad, study, r);
+              }).find(bad + ":2: error: Motor 'motor'"),
               std::string::npos);
 }
 
@@ -33,11 +35,13 @@ TEST(StudyScenario, ListsAndTheirCombinations) {
     EXPECT_EQ(periods[1].name, "mcp_motion.period=1.5,study.duration=1.5");
     ASSERT_EQ(periods[1].settings.size(), 2u);
     EXPECT_EQ(periods[1].settings[1].text(), "study.duration=1.5");
-    const auto rings = acrossScenarios("index_ring.stiffness:250 5000 5000,1000 20000 20000", "--across");
+    const auto rings =
+        acrossScenarios("index_ring.stiffness:250 5000 5000,1000 20000 20000", "--across");
     EXPECT_EQ(rings[0].settings[0].value, "250 5000 5000");
     const auto all = combineScenarios({periods, {}, rings});
     ASSERT_EQ(all.size(), 6u);
-    EXPECT_EQ(all[5].name, "mcp_motion.period=2,study.duration=2, index_ring.stiffness=1000 20000 20000");
+    EXPECT_EQ(all[5].name,
+              "mcp_motion.period=2,study.duration=2, index_ring.stiffness=1000 20000 20000");
     EXPECT_EQ(all[5].settings.size(), 3u);
     EXPECT_EQ(combineScenarios({}).front().name, "nominal");
     EXPECT_EQ(test::inputErrorOf([] { acrossScenarios("controller.kp", "--across"); }),

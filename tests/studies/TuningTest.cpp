@@ -1,5 +1,3 @@
-#include "handexo/studies/Tuning.h"
-
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -9,6 +7,7 @@
 
 #include "StudyTestUtil.h"
 #include "handexo/studies/HybridStudy.h"
+#include "handexo/studies/Tuning.h"
 
 namespace handexo {
 namespace {
@@ -19,7 +18,8 @@ TEST(Tuning, ConstraintsParseAndReject) {
     const SummaryConstraint calm = parseSummaryConstraint("oscillating=false", "--constraint");
     EXPECT_EQ(calm.key, "oscillating");
     EXPECT_EQ(calm.kind, SummaryConstraint::Kind::IsFalse);
-    const SummaryConstraint torque = parseSummaryConstraint("peak_motor_torque<=0.5", "--constraint");
+    const SummaryConstraint torque =
+        parseSummaryConstraint("peak_motor_torque<=0.5", "--constraint");
     EXPECT_EQ(torque.kind, SummaryConstraint::Kind::AtMost);
     EXPECT_EQ(torque.value, 0.5);
     EXPECT_EQ(parseSummaryConstraint("mean_motor_torque_closing>=-1", "").kind,
@@ -41,7 +41,8 @@ TEST(Tuning, TheBestPointIsCalmWithItsMarginInEveryScenario) {
     TuneSettings s;
     s.parameters = parseStudyParameters("controller.m:0.003..1:log,controller.kp:0.2..5:log", r,
                                         study, "--vary");
-    s.scenarios = acrossScenarios("index_ring.stiffness:500 10000 10000,1000 20000 20000", "--across");
+    s.scenarios =
+        acrossScenarios("index_ring.stiffness:500 10000 10000,1000 20000 20000", "--across");
     s.search.gridPoints = 2;
     s.search.maxRefine = 0;
     s.jobs = 2;
@@ -70,8 +71,7 @@ TEST(Tuning, TheBestPointIsCalmWithItsMarginInEveryScenario) {
     for (const auto& scenario : result.settings.scenarios) {
         ModelSpec check = tuned;
         for (const auto& e : scenario.settings) applySweepSetting(r, check, e, "test");
-        applySweepSetting(r, check,
-                          {"controller", "kp", exactText(1.5 * best.x[1])}, "test");
+        applySweepSetting(r, check, {"controller", "kp", exactText(1.5 * best.x[1])}, "test");
         Model model(check, r);
         const StudyRun run = HybridStudy(model).run(model.initialState());
         EXPECT_FALSE(run.summary["oscillating"].get<bool>()) << scenario.name;
@@ -98,8 +98,9 @@ TEST(Tuning, InputErrors) {
               "error: --vary 'controller.m': give a finite range, as controller.m:lo..hi");
     s.parameters = parseStudyParameters("controller.m:0.01..1", r, study, "--vary");
     s.gains = {"controller.kq"};
-    EXPECT_NE(test::inputErrorOf([&] { tune(study, file, {}, s, r); })
-                  .find("has no attribute 'kq'; did you mean 'kp'?"),
+    EXPECT_NE(test::inputErrorOf([&] {
+                  tune(study, file, {}, s, r);
+              }).find("has no attribute 'kq'; did you mean 'kp'?"),
               std::string::npos);
 }
 

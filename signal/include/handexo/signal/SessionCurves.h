@@ -25,14 +25,14 @@
 namespace handexo::signal {
 
 struct SessionCurves {
-    std::string source;                       ///< the session file or folder
-    std::vector<std::string> names;           ///< motor_angle, motor_speed, force_x/y/z, EMG...
-    std::vector<std::vector<double>> mean;    ///< per name, cycle_points values (phase 0..100 %)
-    std::vector<std::vector<double>> std;     ///< per name, the cycles' standard deviation
-    int cycles = 0;                           ///< cycles averaged
-    double cycleDuration = 0;                 ///< s, mean duration of those cycles
-    std::string extensionAt = "min";          ///< Session extension_at
-    ProcessingSpec processing;                ///< the settings the curves were processed with
+    std::string source;                     ///< the session file or folder
+    std::vector<std::string> names;         ///< motor_angle, motor_speed, force_x/y/z, EMG...
+    std::vector<std::vector<double>> mean;  ///< per name, cycle_points values (phase 0..100 %)
+    std::vector<std::vector<double>> std;   ///< per name, the cycles' standard deviation
+    int cycles = 0;                         ///< cycles averaged
+    double cycleDuration = 0;               ///< s, mean duration of those cycles
+    std::string extensionAt = "min";        ///< Session extension_at
+    ProcessingSpec processing;              ///< the settings the curves were processed with
     /// index of `name` in names, or -1
     int find(const std::string& name) const;
     int points() const { return mean.empty() ? 0 : int(mean.front().size()); }

@@ -7,6 +7,9 @@
 /// constraint as it is, violation(x) <= 0, rather than as a penalty: the optimum of a tuning
 /// usually lies on the constraint's boundary (the smallest virtual mass before oscillation), where
 /// a penalty would put a kink into the objective that BOBYQA's quadratic models cannot follow.
+/// COBYLA converges onto the constraint, often from just outside it; so a last stage bisects the
+/// segment from the best feasible point to the least violating better point COBYLA found
+/// (`boundarySteps` evaluations), for the last feasible point before the boundary.
 /// The search runs in the unit box (log-scaled dimensions in log space). The best point is the
 /// feasible evaluation of least objective, whichever stage found it.
 
@@ -33,16 +36,17 @@ using BoxEvaluator =
     std::function<std::vector<BoxEvaluation>(const std::vector<std::vector<double>>& points)>;
 
 struct BoxSearchOptions {
-    int gridPoints = 5;      ///< per dimension (>= 2)
-    int maxRefine = 40;      ///< COBYLA evaluations (0: the grid only)
+    int gridPoints = 5;        ///< per dimension (>= 2)
+    int maxRefine = 40;        ///< COBYLA evaluations (0: the grid only)
     double initialStep = 0.1;  ///< COBYLA's first step, in the unit box
     double finalStep = 1e-3;   ///< stops when steps fall below this, in the unit box
+    int boundarySteps = 6;     ///< bisections towards the boundary after COBYLA (0: none)
 };
 
 struct BoxSearchResult {
     std::vector<std::vector<double>> points;  ///< every point evaluated, in order
     std::vector<BoxEvaluation> evaluations;
-    std::vector<std::string> stages;  ///< "grid" or "refine", per point
+    std::vector<std::string> stages;  ///< "grid", "refine" or "boundary", per point
     int gridCount = 0;                ///< the first gridCount points are the grid, axis 0 slowest
     int best = -1;                    ///< feasible point of least objective; -1: none
     std::string refineStatus;         ///< how COBYLA ended

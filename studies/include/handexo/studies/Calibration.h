@@ -39,17 +39,17 @@ class Registry;
 struct CalibrationSettings {
     std::vector<StudyParameter> parameters;  ///< to fit (the motion's amplitude is added)
     std::vector<std::string> signals;        ///< empty: every signal both have
-    std::string motion;  ///< the PrescribedCoordinate to repeat; "": the first raised cosine
-    bool fitRange = true;   ///< fit the motion's amplitude (added as MOTION.amplitude_deg)
-    int cycles = 3;         ///< simulated cycles (the first from rest and the last are cut off)
-    double sdFloor = 0.1;   ///< SD floor as a fraction of the signal's mean SD
+    std::string motion;    ///< the PrescribedCoordinate to repeat; "": the first raised cosine
+    bool fitRange = true;  ///< fit the motion's amplitude (added as MOTION.amplitude_deg)
+    int cycles = 3;        ///< simulated cycles (the first from rest and the last are cut off)
+    double sdFloor = 0.1;  ///< SD floor as a fraction of the signal's mean SD
     /// Study accuracy of the calibration's runs (0: the study's own). Finite differences need
     /// runs that are smooth in their parameters: at the studies' 1e-3, CPodes changes its step
     /// sequence with them and the motor angle ripples by ~1e-5 rad from one value to the next,
     /// as much as a 1e-3 relative step changes it; at 1e-7 the ripple is ~3e-8 rad (measured on
     /// the passive study, motor.damping steps of 1e-5), at three times the cost of a run.
     double accuracy = 1e-7;
-    int jobs = 1;           ///< threads for the runs
+    int jobs = 1;  ///< threads for the runs
     LeastSquaresOptions solver;
 };
 
@@ -64,7 +64,7 @@ struct CalibrationResult {
     std::vector<StudyParameter> parameters;
     std::vector<double> start, values;
     LeastSquaresResult fit;
-    std::vector<SweepSetting> motion;  ///< the period, cycles and duration every run used
+    std::vector<SweepSetting> motion;   ///< the period, cycles and duration every run used
     std::vector<SweepSetting> overlay;  ///< what calibration.xml sets
     /// scenarios/NAME.xml: the overlay with one identifiable parameter at -2 or +2 standard
     /// errors (NAME: PARAMETER-2se, PARAMETER+2se)

@@ -53,7 +53,7 @@ struct TuneSettings {
     bool maximize = false;
     std::vector<SummaryConstraint> constraints;  ///< default: oscillating=false
     double margin = 1.5;                         ///< gain factor that must stay calm (1: none)
-    std::string controller;          ///< its component; "": the first parameter's
+    std::string controller;                      ///< its component; "": the first parameter's
     std::vector<std::string> gains;  ///< COMPONENT.ATTRIBUTE scaled; empty: controller.kp, .kd
     bool delayCheck = true;          ///< the extra sample of delay, when sampled
     BoxSearchOptions search;
@@ -75,8 +75,8 @@ struct TuneRun {
 
 struct TuneEvaluation {
     std::vector<double> x;
-    std::string stage;             ///< grid, refine
-    double objective = 0;          ///< worst nominal over the scenarios, in the key's own sign
+    std::string stage;                ///< grid, refine
+    double objective = 0;             ///< worst nominal over the scenarios, in the key's own sign
     std::vector<double> perScenario;  ///< nominal objective per scenario
     double violation = 0;
     bool feasible = false;
