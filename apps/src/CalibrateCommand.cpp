@@ -62,10 +62,7 @@ void addCalibrateCommand(CLI::App& app) {
     cmd->add_flag("--quiet", o->quiet, "no messages on success");
     cmd->callback([o] {
         ModelSpec study = readModelFile(o->study, registry());
-        for (const auto& text : o->settings) {
-            const std::string what = "--set '" + text + "'";
-            applySweepSetting(registry(), study, parseSweepSetting(text, what), what);
-        }
+        applySettings(study, o->settings);
         CalibrationSettings settings;
         settings.parameters = parseStudyParameters(o->fit, registry(), study, "--fit");
         std::stringstream signals(o->signals);

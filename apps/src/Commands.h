@@ -2,15 +2,24 @@
 // The handexo subcommands. Each adds itself to the CLI11 app and runs when selected.
 
 #include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+#include "handexo/studies/SweepPlan.h"
 
 namespace handexo {
+class ModelSpec;
 class Registry;
-}
+}  // namespace handexo
 
 namespace handexo::cli {
 
 /// Every component type the command line knows.
 const Registry& registry();
+
+/// Applies --set COMPONENT.ATTRIBUTE=VALUE edits to `spec` (InputError naming the --set) and
+/// returns them parsed.
+std::vector<SweepSetting> applySettings(ModelSpec& spec, const std::vector<std::string>& settings);
 
 void addValidateCommand(CLI::App& app);
 void addRunCommand(CLI::App& app);

@@ -13,17 +13,15 @@
 
 namespace handexo::cli {
 
-namespace {
-
-// --set COMPONENT.ATTRIBUTE=VALUE edits, applied to the specs before the model is built
-void applySettings(ModelSpec& spec, const std::vector<std::string>& settings) {
+std::vector<SweepSetting> applySettings(ModelSpec& spec, const std::vector<std::string>& settings) {
+    std::vector<SweepSetting> applied;
     for (const auto& text : settings) {
         const std::string what = "--set '" + text + "'";
-        applySweepSetting(registry(), spec, parseSweepSetting(text, what), what);
+        applied.push_back(parseSweepSetting(text, what));
+        applySweepSetting(registry(), spec, applied.back(), what);
     }
+    return applied;
 }
-
-}  // namespace
 
 void addRunCommand(CLI::App& app) {
     auto* cmd = app.add_subcommand("run", "run a hybrid ID/FD study and write its results");

@@ -63,12 +63,7 @@ void addTuneCommand(CLI::App& app) {
     cmd->add_flag("--quiet", o->quiet, "no messages on success");
     cmd->callback([o] {
         ModelSpec study = readModelFile(o->study, registry());
-        std::vector<SweepSetting> fixed;
-        for (const auto& text : o->settings) {
-            const std::string what = "--set '" + text + "'";
-            fixed.push_back(parseSweepSetting(text, what));
-            applySweepSetting(registry(), study, fixed.back(), what);
-        }
+        const std::vector<SweepSetting> fixed = applySettings(study, o->settings);
         TuneSettings s;
         s.parameters = parseStudyParameters(o->vary, registry(), study, "--vary");
         std::vector<std::vector<StudyScenario>> groups;

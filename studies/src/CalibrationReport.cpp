@@ -1,5 +1,6 @@
 // writeCalibration: the files of a calibration (Calibration.h).
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -171,7 +172,9 @@ void writeCalibration(const CalibrationResult& r, const Registry& registry, cons
                        {s.name + "_mean", s.name + "_std", "start_" + s.name, "fit_" + s.name});
         data.insert(data.end(),
                     {&r.session.mean[k], &r.session.std[k], &r.atStart.mean[m], &r.atFit.mean[m]});
-        figure.panels.push_back({s.name + " (" + unitOf(s.name) + ")",
+        std::string label = s.name;  // gnuplot would take '_' as a subscript
+        std::replace(label.begin(), label.end(), '_', ' ');
+        figure.panels.push_back({label + " (" + unitOf(s.name) + ")",
                                  s.name + "_mean",
                                  s.name + "_std",
                                  "session",
