@@ -1,9 +1,9 @@
 find_package(CLI11 REQUIRED)
-add_executable(handexo src/main.cpp src/CompareCommand.cpp src/PaperCommand.cpp
+add_executable(handexo src/main.cpp src/CalibrateCommand.cpp src/CompareCommand.cpp src/PaperCommand.cpp
     src/ProcessCommand.cpp
     src/Progress.cpp src/Registry.cpp src/RunCommand.cpp src/SchemaCommand.cpp
     src/SessionPaths.cpp src/SnapshotCommand.cpp src/SweepCommand.cpp src/SynthSessionCommand.cpp
-    src/ValidateCommand.cpp src/ViewCommand.cpp)
+    src/TuneCommand.cpp src/ValidateCommand.cpp src/ViewCommand.cpp)
 target_link_libraries(handexo PRIVATE handexo::paper handexo::viewer handexo::studies handexo::signal
     CLI11::CLI11)
 target_compile_definitions(handexo PRIVATE HANDEXO_VERSION="${PROJECT_VERSION}"

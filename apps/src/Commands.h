@@ -2,15 +2,24 @@
 // The handexo subcommands. Each adds itself to the CLI11 app and runs when selected.
 
 #include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+#include "handexo/studies/SweepPlan.h"
 
 namespace handexo {
+class ModelSpec;
 class Registry;
-}
+}  // namespace handexo
 
 namespace handexo::cli {
 
 /// Every component type the command line knows.
 const Registry& registry();
+
+/// Applies --set COMPONENT.ATTRIBUTE=VALUE edits to `spec` (InputError naming the --set) and
+/// returns them parsed.
+std::vector<SweepSetting> applySettings(ModelSpec& spec, const std::vector<std::string>& settings);
 
 void addValidateCommand(CLI::App& app);
 void addRunCommand(CLI::App& app);
@@ -21,6 +30,8 @@ void addPaperCommand(CLI::App& app);
 void addProcessCommand(CLI::App& app);
 void addSynthSessionCommand(CLI::App& app);
 void addCompareCommand(CLI::App& app);
+void addCalibrateCommand(CLI::App& app);
+void addTuneCommand(CLI::App& app);
 void addViewCommand(CLI::App& app);
 void addSnapshotCommand(CLI::App& app);
 

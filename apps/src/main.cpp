@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
     handexo::cli::addCompareCommand(app);
     handexo::cli::addViewCommand(app);
     handexo::cli::addSnapshotCommand(app);
+    handexo::cli::addCalibrateCommand(app);
+    handexo::cli::addTuneCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -15,29 +15,16 @@
 #include "handexo/studies/HybridStudy.h"
 #include "handexo/studies/RunFiles.h"
 #include "handexo/studies/SweepSummary.h"
+#include "StudyEdits.h"
 
 namespace handexo {
 
-namespace {
-
-// where a parameter's value goes
-enum class Target { State, Settings, Rebuild };
-
-std::string withoutDegrees(const std::string& attribute) {
-    const std::string suffix = "_deg";
-    return attribute.size() > suffix.size() &&
-                   attribute.compare(attribute.size() - suffix.size(), suffix.size(), suffix) == 0
-               ? attribute.substr(0, attribute.size() - suffix.size())
-               : attribute;
-}
-
-}  // namespace
 
 struct ParametricStudy::Impl {
     SweepPlan plan;
     const Registry registry;                   // a copy: the study may outlive the caller's
     std::map<std::string, ModelSpec> studies;  // by path, read once
-    std::map<std::pair<std::string, std::string>, Target> targets;  // (study, parameter)
+    std::map<std::pair<std::string, std::string>, EditTarget> targets;  // (study, parameter)
 
     // the built models, one per worker, study and set of rebuilding settings. Per worker: two
     // threads integrating on one Simbody 3.7 System with CPodes derail each other (the explicit
@@ -52,7 +39,7 @@ struct ParametricStudy::Impl {
 
     Impl(SweepPlan p, const Registry& r) : plan(std::move(p)), registry(r) {}
 
-    Target classify(const std::string& study, const SweepSetting& s) {
+    EditTarget classify(const std::string& study, const SweepSetting& s) {
         const auto key = std::make_pair(study, s.parameter());
         if (const auto it = targets.find(key); it != targets.end()) return it->second;
         const ModelSpec& spec = studies.at(study);
@@ -75,21 +62,14 @@ struct ParametricStudy::Impl {
                                  " has no attribute '" + s.attribute + "'" +
                                  (guess.empty() ? "" : "; did you mean '" + guess + "'?"));
         }
-        const std::unique_ptr<Component> probe = type.build(*component);
-        Target t = Target::Rebuild;
-        if (probe->kind() == ComponentKind::Setting)
-            t = Target::Settings;
-        else if (declared->isInState())
-            t = Target::State;
-        targets[key] = t;
-        return t;
+        return targets[key] = classifyEdit(registry, spec, s);
     }
 
     std::shared_ptr<const Model> modelFor(const SweepCase& c, int worker) const {
         std::string key = std::to_string(worker) + "\n" + c.study;
         std::vector<const SweepSetting*> rebuild;
         for (const auto& s : c.settings)
-            if (targets.at({c.study, s.parameter()}) == Target::Rebuild) {
+            if (targets.at({c.study, s.parameter()}) == EditTarget::Rebuild) {
                 key += "\n" + s.text();
                 rebuild.push_back(&s);
             }
@@ -127,11 +107,9 @@ struct ParametricStudy::Impl {
         }
         const std::shared_ptr<const Model> model = modelFor(c, worker);
         SimTK::State state = model->initialState();
-        std::set<std::string> applied;
-        for (const auto& s : c.settings)
-            if (targets.at({c.study, s.parameter()}) == Target::State &&
-                applied.insert(s.component).second)
-                model->applyStateParameters(*edited.find(s.component), state);
+        applyStateEdits(*model, edited, c.settings,
+                        [&](const SweepSetting& s) { return targets.at({c.study, s.parameter()}); },
+                        state);
         const HybridStudy study(*model, edited);
         RunFileOptions files;
         files.sto = options.writeSto;

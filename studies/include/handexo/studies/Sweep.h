@@ -20,7 +20,7 @@
 /// the axes' cases; `<Set>`s apply to all of them. Paths are relative to the sweep file. Values in
 /// `values` are separated by spaces, or by `;` when one holds spaces ("500 1e4 1e4; 50 1e4 1e4").
 ///
-/// Parameters that a component keeps in the State (Component::stateAttributes: controller gains
+/// Parameters that a component keeps in the State (Attribute::inState, `handexo schema` says which: controller gains
 /// and masses, motor damping and friction, ring constants) and the study's own settings (Study,
 /// LoadSharing) vary on one built system; any other model value rebuilds the system for its cases.
 
