@@ -21,7 +21,9 @@ nlohmann::json tableJson(const AttributeTable& table) {
                          {"required", a.isRequired()},
                          {"doc", a.docText()}};
         if (!a.isRequired()) e["default"] = table.defaultText(a);
-        if (!a.valueBounds().unbounded()) e["bounds"] = a.valueBounds().describe(a.unitName());
+        if (!a.valueBounds().unbounded())
+            e["bounds"] =
+                (a.numberCount() > 1 ? "each " : "") + a.valueBounds().describe(a.unitName());
         if (!a.referenceKind().empty()) e["refers_to"] = a.referenceKind();
         if (!a.choiceList().empty()) e["choices"] = a.choiceList();
         if (a.acceptsDegrees()) e["degrees_attribute"] = a.name() + "_deg";

@@ -35,13 +35,14 @@ std::string toString(ValueType t) {
 }
 
 bool Bounds::contains(double x) const {
+    if (orZero && x == 0) return true;
     const bool aboveMin = minInclusive ? x >= min : x > min;
     const bool belowMax = maxInclusive ? x <= max : x < max;
     return aboveMin && belowMax;
 }
 
 bool Bounds::unbounded() const {
-    return std::isinf(min) && std::isinf(max);
+    return std::isinf(min) && std::isinf(max) && !orZero;
 }
 
 namespace {
@@ -54,13 +55,14 @@ std::string shortNumber(double x) {
 
 std::string Bounds::describe(const std::string& unit) const {
     const std::string u = unit.empty() ? "" : " " + unit;
+    const std::string zero = orZero ? "0 or " : "";
     const bool hasMin = !std::isinf(min), hasMax = !std::isinf(max);
     if (hasMin && hasMax) {
-        return std::string("in ") + (minInclusive ? "[" : "(") + shortNumber(min) + ", " +
+        return zero + "in " + (minInclusive ? "[" : "(") + shortNumber(min) + ", " +
                shortNumber(max) + (maxInclusive ? "]" : ")") + u;
     }
-    if (hasMin) return (minInclusive ? ">= " : "> ") + shortNumber(min) + u;
-    if (hasMax) return (maxInclusive ? "<= " : "< ") + shortNumber(max) + u;
+    if (hasMin) return zero + (minInclusive ? ">= " : "> ") + shortNumber(min) + u;
+    if (hasMax) return zero + (maxInclusive ? "<= " : "< ") + shortNumber(max) + u;
     return "any value";
 }
 
@@ -130,14 +132,19 @@ bool Attribute::parse(Record& record, const std::string& text, bool inDegrees,
                 return false;
             }
         }
-        if (x.size() == 1 && !m_bounds.contains(x[0])) {
-            const double shown = inDegrees ? x[0] * 180.0 / M_PI : x[0];
-            const Bounds b = inDegrees
-                                 ? Bounds{m_bounds.min * 180 / M_PI, m_bounds.max * 180 / M_PI,
-                                          m_bounds.minInclusive, m_bounds.maxInclusive}
-                                 : m_bounds;
-            why = "must be " + b.describe(inDegrees ? "deg" : m_unit) + " (got " +
-                  shortNumber(shown) + ")";
+        // the bounds hold for each number of a vector
+        for (std::size_t i = 0; i < x.size(); ++i) {
+            if (m_bounds.contains(x[i])) continue;
+            const double shown = inDegrees ? x[i] * 180.0 / M_PI : x[i];
+            Bounds b = m_bounds;
+            if (inDegrees) {
+                b.min *= 180 / M_PI;
+                b.max *= 180 / M_PI;
+            }
+            const std::string range = b.describe(inDegrees ? "deg" : m_unit);
+            why = x.size() > 1 ? "numbers must each be " + range + " (number " +
+                                     std::to_string(i + 1) + " is " + shortNumber(shown) + ")"
+                               : "must be " + range + " (got " + shortNumber(shown) + ")";
             return false;
         }
     } else if (m_type == ValueType::Reference && text.empty()) {
@@ -154,6 +161,23 @@ bool Attribute::parse(Record& record, const std::string& text, bool inDegrees,
         }
     }
     return m_read(record, x, text, why);
+}
+
+int Attribute::numberCount() const {
+    switch (m_type) {
+        case ValueType::Real:
+        case ValueType::Angle:
+        case ValueType::Integer:
+            return 1;
+        case ValueType::Vector3:
+        case ValueType::Angles3:
+        case ValueType::Direction:
+            return 3;
+        case ValueType::Inertia:
+            return 6;
+        default:
+            return 0;
+    }
 }
 
 std::string Attribute::format(const Record& record) const {

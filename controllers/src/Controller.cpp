@@ -13,6 +13,12 @@ void Controller::validate(Diagnostics& diagnostics) const {
     if (fields().gear_ratio == 0) error(diagnostics, "gear_ratio must be non-zero");
     if (fields().delay > 0 && fields().sample_rate == 0)
         error(diagnostics, "a sensor delay needs a sampled loop (sample_rate > 0)");
+    // the delay line holds delay * sample_rate readings in the State
+    if (fields().delay * fields().sample_rate > kMaxDelaySamples)
+        error(diagnostics,
+              "delay * sample_rate = " + std::to_string(fields().delay * fields().sample_rate) +
+                  " readings: at most " + std::to_string(kMaxDelaySamples) +
+                  " (the delay line is part of every State)");
 }
 
 void Controller::connect(ConnectContext& context) {

@@ -1,5 +1,6 @@
 #include "handexo/controllers/Controllers.h"
 
+#include "handexo/base/PhysicalLimits.h"
 #include "handexo/base/Registry.h"
 
 namespace handexo {
@@ -16,9 +17,17 @@ std::shared_ptr<const AttributeTable> pdAttributes() {
     using S = PDControllerSpec;
     auto t = AttributeTable::forRecord<S>();
     detail::addControllerAttributes<S>(*t);
-    t->real("kp", &S::kp).unit("N*m/rad").bounds(Bounds::nonNegative()).doc("proportional gain");
-    t->real("kd", &S::kd).unit("N*m*s/rad").bounds(Bounds::nonNegative()).doc("derivative gain");
-    t->angle("target_angle", &S::target_angle).doc("desired motor angle theta_d");
+    t->real("kp", &S::kp)
+        .unit("N*m/rad")
+        .bounds(Bounds::closed(0, limits::kRotationalStiffness))
+        .doc("proportional gain");
+    t->real("kd", &S::kd)
+        .unit("N*m*s/rad")
+        .bounds(Bounds::closed(0, limits::kRotationalDamping))
+        .doc("derivative gain");
+    t->angle("target_angle", &S::target_angle)
+        .bounds(Bounds::within(limits::kAngle))
+        .doc("desired motor angle theta_d");
     return t;
 }
 
@@ -26,13 +35,24 @@ std::shared_ptr<const AttributeTable> admittanceAttributes() {
     using S = AdmittanceControllerSpec;
     auto t = AttributeTable::forRecord<S>();
     detail::addControllerAttributes<S>(*t);
-    t->real("m", &S::m).unit("kg").bounds(Bounds::positive()).doc("virtual end-effector mass");
+    // below a milligram the virtual point's x'' = F/m outruns any integrator step; a huge mass
+    // only divides (it holds the point where it starts)
+    t->real("m", &S::m)
+        .unit("kg")
+        .bounds(Bounds::closed(1e-6, 1e12))
+        .doc("virtual end-effector mass");
     t->real("c", &S::c)
         .unit("N*s/m")
-        .bounds(Bounds::nonNegative())
+        .bounds(Bounds::closed(0, limits::kDamping))
         .doc("virtual end-effector damping");
-    t->real("kp", &S::kp).unit("N*m/rad").bounds(Bounds::nonNegative()).doc("proportional gain");
-    t->real("kd", &S::kd).unit("N*m*s/rad").bounds(Bounds::nonNegative()).doc("derivative gain");
+    t->real("kp", &S::kp)
+        .unit("N*m/rad")
+        .bounds(Bounds::closed(0, limits::kRotationalStiffness))
+        .doc("proportional gain");
+    t->real("kd", &S::kd)
+        .unit("N*m*s/rad")
+        .bounds(Bounds::closed(0, limits::kRotationalDamping))
+        .doc("derivative gain");
     return t;
 }
 

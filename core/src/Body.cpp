@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "handexo/base/PhysicalLimits.h"
 #include "handexo/core/SystemBuilder.h"
 
 namespace handexo {
@@ -10,13 +11,15 @@ std::shared_ptr<const AttributeTable> Body::attributes() {
     auto t = AttributeTable::forRecord<BodySpec>();
     t->real("mass", &BodySpec::mass)
         .unit("kg")
-        .bounds(Bounds::nonNegative())
+        .bounds(Bounds::zeroOr(1e-9, limits::kMass))
         .required()
-        .doc("mass of the body");
+        .doc("mass of the body (0: massless, with zero inertia)");
     t->vec3("center_of_mass", &BodySpec::center_of_mass)
         .unit("m")
+        .bounds(Bounds::within(limits::kLength))
         .doc("centre of mass in the body frame");
     t->inertia("inertia", &BodySpec::inertia)
+        .bounds(Bounds::within(limits::kInertia))
         .doc("inertia about the centre of mass in the body frame: Ixx Iyy Izz Ixy Ixz Iyz");
     return t;
 }
@@ -40,7 +43,28 @@ std::string inertiaProblem(const Inertia6& I) {
 
 void Body::validate(Diagnostics& diagnostics) const {
     const std::string problem = inertiaProblem(spec().inertia);
-    if (!problem.empty()) error(diagnostics, "inertia " + problem);
+    if (!problem.empty()) {
+        error(diagnostics, "inertia " + problem);
+        return;
+    }
+    bool zeroInertia = true;
+    for (double x : spec().inertia) zeroInertia = zeroInertia && x == 0;
+    if (spec().mass == 0 && !zeroInertia) {
+        error(diagnostics,
+              "mass is 0 but the inertia is not: a massless body has zero inertia (give mass > 0)");
+        return;
+    }
+    // what Simbody checks when it builds the body (its triangle inequality and product bounds
+    // have their own round-off slop), reported here rather than thrown from addToSystem
+    try {
+        (void)massProperties();
+    } catch (const std::exception& e) {
+        std::string why = e.what();
+        const auto cut = why.find("Inertia");
+        error(diagnostics, "mass properties that Simbody rejects (mass " +
+                               std::to_string(spec().mass) +
+                               " kg): " + (cut == std::string::npos ? why : why.substr(cut)));
+    }
 }
 
 SimTK::MassProperties Body::massProperties() const {

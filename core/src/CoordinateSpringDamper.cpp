@@ -1,5 +1,6 @@
 #include "handexo/core/CoordinateSpringDamper.h"
 
+#include "handexo/base/PhysicalLimits.h"
 #include "handexo/core/SystemBuilder.h"
 
 namespace handexo {
@@ -10,13 +11,15 @@ std::shared_ptr<const AttributeTable> CoordinateSpringDamper::attributes() {
     t->text("coordinate", &S::coordinate).required().doc("the coordinate it acts on");
     t->real("stiffness", &S::stiffness)
         .unit("N*m/rad")
-        .bounds(Bounds::nonNegative())
+        .bounds(Bounds::closed(0, limits::kRotationalStiffness))
         .doc("passive stiffness k");
     t->real("damping", &S::damping)
         .unit("N*m*s/rad")
-        .bounds(Bounds::nonNegative())
+        .bounds(Bounds::closed(0, limits::kRotationalDamping))
         .doc("passive damping c");
-    t->angle("rest_value", &S::rest_value).doc("angle q0 where the spring is relaxed");
+    t->angle("rest_value", &S::rest_value)
+        .bounds(Bounds::within(limits::kAngle))
+        .doc("angle q0 where the spring is relaxed");
     return t;
 }
 

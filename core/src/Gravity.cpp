@@ -1,5 +1,6 @@
 #include "handexo/core/Gravity.h"
 
+#include "handexo/base/PhysicalLimits.h"
 #include "handexo/core/SystemBuilder.h"
 
 namespace handexo {
@@ -8,6 +9,7 @@ std::shared_ptr<const AttributeTable> Gravity::attributes() {
     auto t = AttributeTable::forRecord<GravitySpec>();
     t->vec3("acceleration", &GravitySpec::acceleration)
         .unit("m/s^2")
+        .bounds(Bounds::within(limits::kAcceleration))
         .doc("gravitational acceleration in ground");
     return t;
 }

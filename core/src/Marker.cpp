@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "handexo/base/PhysicalLimits.h"
 #include "handexo/core/Model.h"
 #include "handexo/core/SystemBuilder.h"
 
@@ -13,7 +14,10 @@ std::shared_ptr<const AttributeTable> Marker::attributes() {
         .required()
         .refersTo("Body")
         .doc("body the point is fixed on");
-    t->vec3("location", &MarkerSpec::location).unit("m").doc("point in the body frame");
+    t->vec3("location", &MarkerSpec::location)
+        .unit("m")
+        .bounds(Bounds::within(limits::kLength))
+        .doc("point in the body frame");
     return t;
 }
 

@@ -31,10 +31,16 @@ void checkBounds(const AttributeTable& table, const Record& record, const Compon
                     a.name() + " must be finite (got " + detail::formatNumbers(&v, 1) + ")");
             }
         }
-        if (x.size() == 1 && std::isfinite(x[0]) && !a.valueBounds().contains(x[0])) {
+        // each number of a vector within the bounds, as the reader checks them
+        for (std::size_t i = 0; i < x.size(); ++i) {
+            if (!std::isfinite(x[i]) || a.valueBounds().contains(x[i])) continue;
             diagnostics.error(record.where, owner.typeName(), owner.name,
-                              a.name() + " must be " + a.valueBounds().describe(a.unitName()) +
-                                  " (got " + detail::formatNumbers(&x[0], 1) + ")");
+                              a.name() + (x.size() > 1 ? " numbers must each be " : " must be ") +
+                                  a.valueBounds().describe(a.unitName()) + " (" +
+                                  (x.size() > 1 ? "number " + std::to_string(i + 1) + " is "
+                                                : std::string("got ")) +
+                                  detail::formatNumbers(&x[i], 1) + ")");
+            break;
         }
         if (a.type() == ValueType::Direction && x.size() == 3 &&
             x[0] * x[0] + x[1] * x[1] + x[2] * x[2] < 1e-24) {

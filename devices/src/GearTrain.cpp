@@ -5,6 +5,7 @@
 
 #include "FollowerWeights.h"
 #include "LinearCoupling.h"
+#include "handexo/base/PhysicalLimits.h"
 #include "handexo/core/Gravity.h"
 #include "handexo/core/Model.h"
 #include "handexo/core/PinJoint.h"
@@ -17,7 +18,9 @@ std::shared_ptr<const AttributeTable> GearTrain::attributes() {
     auto mesh = AttributeTable::forRecord<GearMesh>();
     mesh->text("driver", &GearMesh::driver).required().doc("coordinate of the driving gear");
     mesh->text("driven", &GearMesh::driven).required().doc("coordinate of the driven gear");
-    mesh->real("ratio", &GearMesh::ratio).doc("q_driven / q_driver (-1: equal meshing gears)");
+    mesh->real("ratio", &GearMesh::ratio)
+        .bounds(Bounds::within(limits::kRatio))
+        .doc("q_driven / q_driver (-1: equal meshing gears)");
     auto t = AttributeTable::forRecord<GearTrainSpec>();
     t->text("device", &GearTrainSpec::device)
         .doc("device name for the summary key independent_dofs_<device>");

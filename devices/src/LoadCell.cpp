@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <nlohmann/json.hpp>
 
+#include "handexo/base/PhysicalLimits.h"
 #include "handexo/core/Model.h"
 #include "handexo/core/StateVariables.h"
 #include "handexo/core/SystemBuilder.h"
@@ -18,13 +19,20 @@ std::shared_ptr<const AttributeTable> LoadCell::attributes() {
         .refersTo("RingBushing")
         .doc("ring bushing whose ring carries the sensor");
     t->angles3("orientation", &S::orientation)
+        .bounds(Bounds::within(limits::kAngle))
         .doc("sensor frame in the ring frame (z: perpendicular to the index part)");
-    t->vec3("bias", &S::bias).unit("N").doc("offset added to every reading, sensor frame");
-    t->vec3("noise", &S::noise).unit("N").doc("noise standard deviation per axis, sensor frame");
+    t->vec3("bias", &S::bias)
+        .unit("N")
+        .bounds(Bounds::within(limits::kForce))
+        .doc("offset added to every reading, sensor frame");
+    t->vec3("noise", &S::noise)
+        .unit("N")
+        .bounds(Bounds::closed(0, limits::kForce))
+        .doc("noise standard deviation per axis, sensor frame");
     t->integer("seed", &S::seed).doc("noise seed");
     t->real("sample_rate", &S::sample_rate)
         .unit("Hz")
-        .bounds(Bounds::positive())
+        .bounds(Bounds::positiveUpTo(limits::kRate))
         .doc("sampling rate of the readings a controller gets");
     return t;
 }

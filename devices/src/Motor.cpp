@@ -3,6 +3,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "handexo/base/PhysicalLimits.h"
 #include "handexo/core/Model.h"
 #include "handexo/core/PinJoint.h"
 #include "handexo/core/StateVariables.h"
@@ -92,19 +93,19 @@ std::shared_ptr<const AttributeTable> Motor::attributes() {
     t->text("coordinate", &MotorSpec::coordinate).required().doc("the motor gear's coordinate");
     t->real("torque_limit", &MotorSpec::torque_limit)
         .unit("N*m")
-        .bounds(Bounds::positive())
+        .bounds(Bounds::positiveUpTo(limits::kTorque))
         .doc("symmetric limit of the commanded torque (XM430-W350 stall torque at 12 V)");
     t->real("damping", &MotorSpec::damping)
         .unit("N*m*s/rad")
-        .bounds(Bounds::nonNegative())
+        .bounds(Bounds::closed(0, limits::kRotationalDamping))
         .doc("viscous damping felt when back-driven");
     t->real("coulomb_friction", &MotorSpec::coulomb_friction)
         .unit("N*m")
-        .bounds(Bounds::nonNegative())
+        .bounds(Bounds::closed(0, limits::kTorque))
         .doc("smooth Coulomb friction torque");
     t->real("friction_transition_speed", &MotorSpec::friction_transition_speed)
         .unit("rad/s")
-        .bounds(Bounds::positive())
+        .bounds(Bounds::positiveUpTo(1e3))
         .doc("speed over which the friction reaches 76% of its value");
     return t;
 }

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "RingBushingImpl.h"
+#include "handexo/base/PhysicalLimits.h"
 #include "handexo/core/Model.h"
 #include "handexo/core/SystemBuilder.h"
 
@@ -17,8 +18,10 @@ std::shared_ptr<const AttributeTable> RingBushing::attributes() {
         .doc("exoskeleton part that carries the ring");
     t->vec3("ring_location", &S::ring_location)
         .unit("m")
+        .bounds(Bounds::within(limits::kLength))
         .doc("ring centre in the ring body's frame");
     t->angles3("ring_orientation", &S::ring_orientation)
+        .bounds(Bounds::within(limits::kAngle))
         .doc("ring frame in the ring body (x: soft, along the finger; y, z: lateral)");
     t->reference("finger_body", &S::finger_body)
         .required()
@@ -29,18 +32,20 @@ std::shared_ptr<const AttributeTable> RingBushing::attributes() {
         .doc(
             "body the spring axes turn with: the ring (a rigid ring) or the finger (the finger "
             "slides along itself inside a padded ring)");
-    t->vec3("stiffness", &S::stiffness).unit("N/m").doc("kx ky kz along the ring frame's axes");
-    t->vec3("damping", &S::damping).unit("N*s/m").doc("cx cy cz along the ring frame's axes");
+    t->vec3("stiffness", &S::stiffness)
+        .unit("N/m")
+        .bounds(Bounds::closed(0, limits::kStiffness))
+        .doc("kx ky kz along the ring frame's axes");
+    t->vec3("damping", &S::damping)
+        .unit("N*s/m")
+        .bounds(Bounds::closed(0, limits::kDamping))
+        .doc("cx cy cz along the ring frame's axes");
     return t;
 }
 
 void RingBushing::connect(ConnectContext& context) {
     context.requireBody(*this, "ring_body", spec().ring_body);
     context.requireBody(*this, "finger_body", spec().finger_body);
-    for (int i = 0; i < 3; ++i) {
-        if (spec().stiffness[i] < 0 || spec().damping[i] < 0)
-            error(context.diagnostics(), "stiffness and damping must be >= 0 on every axis");
-    }
     if (spec().ring_body == spec().finger_body)
         error(context.diagnostics(), "ring_body and finger_body are the same body");
 }

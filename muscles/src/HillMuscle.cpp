@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "PathTensionForce.h"
+#include "handexo/base/PhysicalLimits.h"
 #include "handexo/core/Body.h"
 #include "handexo/core/Model.h"
 
@@ -19,18 +20,22 @@ std::shared_ptr<const AttributeTable> pathPointAttributes() {
         .required()
         .refersTo("Body")
         .doc("body the point is fixed on (or ground)");
-    t->vec3<P>("location", &P::location).unit("m").required().doc("point in the body frame");
+    t->vec3<P>("location", &P::location)
+        .unit("m")
+        .bounds(Bounds::within(limits::kLength))
+        .required()
+        .doc("point in the body frame");
     return t;
 }
 
 void addCurveAttributes(AttributeTable& t) {
     using S = HillMuscleSpec;
-    const Bounds positive = Bounds::positive();
+    const Bounds positive = Bounds::positiveUpTo(100);
     t.real<S>("fmax_tendon_strain", &S::fmax_tendon_strain)
-        .bounds(positive)
+        .bounds(Bounds::closed(1e-4, 1))
         .doc("tendon strain at the maximum isometric force (Thelen eps0)");
     t.real<S>("fmax_muscle_strain", &S::fmax_muscle_strain)
-        .bounds(positive)
+        .bounds(Bounds::closed(1e-3, 10))
         .doc("passive fibre strain at the maximum isometric force (Thelen eps0M)");
     t.real<S>("kshape_active", &S::kshape_active)
         .bounds(positive)
@@ -40,11 +45,11 @@ void addCurveAttributes(AttributeTable& t) {
         .doc("exponential shape of the passive force-length curve (Thelen kPE)");
     t.real<S>("af", &S::af).bounds(positive).doc("force-velocity shape factor (Thelen Af)");
     t.real<S>("flen", &S::flen)
-        .bounds({1, INFINITY, false, true})
+        .bounds({1, 100, false, true})
         .doc("eccentric force plateau as a multiple of F0 (Thelen Flen)");
     t.real<S>("max_contraction_velocity", &S::max_contraction_velocity)
         .unit("1/s")
-        .bounds(positive)
+        .bounds(Bounds::positiveUpTo(1e3))
         .doc("maximum shortening speed in optimal fibre lengths per second");
     t.real<S>("fv_linear_extrap_threshold", &S::fv_linear_extrap_threshold)
         .bounds({0, 1, false, true})
@@ -59,17 +64,17 @@ std::shared_ptr<const AttributeTable> HillMuscle::attributes() {
     t->real<S>("max_isometric_force", &S::max_isometric_force)
         .unit("N")
         .required()
-        .bounds(Bounds::positive())
+        .bounds(Bounds::positiveUpTo(limits::kForce))
         .doc("maximum isometric force F0");
     t->real<S>("optimal_fiber_length", &S::optimal_fiber_length)
         .unit("m")
         .required()
-        .bounds(Bounds::positive())
+        .bounds(Bounds::positiveUpTo(limits::kLength))
         .doc("fibre length l_opt at which the active force peaks");
     t->real<S>("tendon_slack_length", &S::tendon_slack_length)
         .unit("m")
         .required()
-        .bounds(Bounds::positive())
+        .bounds(Bounds::positiveUpTo(limits::kLength))
         .doc("tendon length l_ts below which the tendon is slack");
     t->angle<S>("pennation_angle", &S::pennation_angle)
         .bounds({0, M_PI / 2, true, false})

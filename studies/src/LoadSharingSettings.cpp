@@ -20,11 +20,13 @@ std::shared_ptr<const AttributeTable> LoadSharingSettings::attributes() {
         .choices(getLoadSharingSolverNames())
         .doc("auto: direct QP when p = 2, Ipopt otherwise");
     t->real("p", &S::p).bounds({1, 1e9, true, true}).doc("activation exponent of eq. 3");
-    t->real("w", &S::w).bounds(Bounds::nonNegative()).doc("residual weight of eq. 3");
+    t->real("w", &S::w).bounds(Bounds::closed(0, 1e12)).doc("residual weight of eq. 3");
     t->real("a_min", &S::a_min).bounds(Bounds::closed(0, 1)).doc("lower activation bound");
     t->boolean("include_passive", &S::include_passive)
         .doc("count passive fibre forces in the muscle moments");
-    t->real("tolerance", &S::tolerance).bounds(Bounds::positive()).doc("Ipopt tolerance (tol)");
+    t->real("tolerance", &S::tolerance)
+        .bounds(Bounds::positiveUpTo(1))
+        .doc("Ipopt tolerance (tol)");
     t->integer("max_iterations", &S::max_iterations)
         .bounds({1, 1e9, true, true})
         .doc("iteration limit per frame");

@@ -1,8 +1,11 @@
 #include "handexo/studies/PrescribedCoordinate.h"
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "handexo/base/PhysicalLimits.h"
 #include "handexo/base/Table.h"
 #include "handexo/core/Model.h"
 #include "handexo/core/PinJoint.h"
@@ -47,16 +50,22 @@ std::shared_ptr<const AttributeTable> PrescribedCoordinate::attributes() {
     t->text("shape", &S::shape)
         .choices({"constant", "raised_cosine", "file"})
         .doc("constant, raised_cosine (closing-opening cycles) or file (spline through a table)");
-    t->angle("offset", &S::offset).doc("constant value, or the base of the raised cosine");
-    t->angle("amplitude", &S::amplitude).doc("rise of the raised cosine");
+    const Bounds angles = Bounds::within(limits::kAngle);
+    t->angle("offset", &S::offset)
+        .bounds(angles)
+        .doc("constant value, or the base of the raised cosine");
+    t->angle("amplitude", &S::amplitude).bounds(angles).doc("rise of the raised cosine");
     t->real("period", &S::period)
         .unit("s")
-        .bounds(Bounds::positive())
+        .bounds(Bounds::positiveUpTo(limits::kTime))
         .doc("duration of one closing-opening cycle");
     t->integer("cycles", &S::cycles)
         .bounds(Bounds::nonNegative())
         .doc("number of cycles (0: repeat for ever)");
-    t->real("start_time", &S::start_time).unit("s").doc("time the first cycle starts");
+    t->real("start_time", &S::start_time)
+        .unit("s")
+        .bounds(Bounds::within(limits::kTime))
+        .doc("time the first cycle starts");
     t->text("file", &S::file).doc("CSV or .sto table for shape=\"file\" (relative to this file)");
     t->text("column", &S::column).doc("table column (default: the coordinate's name)");
     t->boolean("in_degrees", &S::in_degrees).doc("the table's angles are in degrees");
@@ -78,9 +87,12 @@ void PrescribedCoordinate::connect(ConnectContext& context) {
     }
     if (s.shape == "constant") {
         m_trajectory = std::make_shared<ConstantTrajectory>(s.offset);
+        m_begin = m_end = 0;
     } else if (s.shape == "raised_cosine") {
         m_trajectory = std::make_shared<RaisedCosineTrajectory>(s.amplitude, s.period, s.cycles,
                                                                 s.offset, s.start_time);
+        m_begin = s.start_time;
+        m_end = s.start_time + s.period;  // the cycles repeat the first
     } else {
         namespace fs = std::filesystem;
         fs::path path(s.file);
@@ -97,6 +109,8 @@ void PrescribedCoordinate::connect(ConnectContext& context) {
             if (s.in_degrees || table.inDegrees)
                 for (double& v : q) v *= M_PI / 180;
             m_trajectory = std::make_shared<SplineTrajectory>(table.column("time"), q);
+            m_begin = table.column("time").front();
+            m_end = table.column("time").back();
         } catch (const InputError& e) {
             for (const auto& d : e.diagnostics()) context.diagnostics().error(d);
         } catch (const std::invalid_argument& e) {
@@ -105,8 +119,39 @@ void PrescribedCoordinate::connect(ConnectContext& context) {
     }
 }
 
+namespace {
+std::string degrees(double rad) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.6g", rad * 180 / M_PI);
+    return b;
+}
+}  // namespace
+
+void PrescribedCoordinate::checkTrajectory(const CoordinateInfo& c) const {
+    // sampled where it changes (beyond, it is constant or, for a table, a straight line that a
+    // run's frames reach only past the table's end)
+    constexpr int kSamples = 2000;
+    const double tolerance = 1e-9;  // rad
+    for (int i = 0; i <= kSamples; ++i) {
+        const double t = m_begin + (m_end - m_begin) * i / kSamples;
+        const double q = m_trajectory->value(t), u = m_trajectory->velocity(t);
+        if (!(q >= c.rangeMin - tolerance && q <= c.rangeMax + tolerance))
+            throw InputError(location(), typeName(), name(),
+                             "the trajectory reaches " + degrees(q) +
+                                 " deg at t = " + std::to_string(t) + " s, outside the range [" +
+                                 degrees(c.rangeMin) + ", " + degrees(c.rangeMax) +
+                                 "] deg of coordinate '" + c.name + "' (joint '" + c.joint + "')");
+        if (!(std::abs(u) <= limits::kSpeed))
+            throw InputError(location(), typeName(), name(),
+                             "the trajectory's speed reaches " + degrees(u) +
+                                 " deg/s at t = " + std::to_string(t) + " s, beyond the " +
+                                 degrees(limits::kSpeed) + " deg/s no joint reaches");
+    }
+}
+
 void PrescribedCoordinate::addToSystem(SystemBuilder& builder) const {
     const CoordinateInfo& c = builder.independentCoordinate(spec().coordinate, name());
+    checkTrajectory(c);
     SimTK::Motion::Custom(builder.matter().updMobilizedBody(c.body),
                           new TrajectoryMotion(m_trajectory));
 }

@@ -1,5 +1,7 @@
 #include "handexo/studies/Sweep.h"
 
+#include "handexo/studies/SweepPlan.h"
+
 namespace handexo {
 
 namespace {
@@ -21,7 +23,7 @@ std::shared_ptr<const AttributeTable> axisAttributes() {
     t->real<S>("from", &S::from).doc("first value of a range (parameter's unit)");
     t->real<S>("to", &S::to).doc("last value of a range (parameter's unit)");
     t->integer<S>("count", &S::count)
-        .bounds(Bounds::nonNegative())
+        .bounds(Bounds::closed(0, SweepPlan::kMaxCases))
         .doc("number of values of a range, its ends included");
     t->text<S>("scale", &S::scale).choices({"linear", "log"}).doc("spacing of a range");
     return t;

@@ -54,11 +54,13 @@ TEST(Cli, BadInputExitsWithTwoAndFileLineOnStderr) {
         "bad.xml", "<handexo version=\"1\">\n<Body name=\"b\" mass=\"-1\"/>\n</handexo>\n");
     const CommandResult r = cli("validate " + bad.string());
     EXPECT_EQ(r.code, 2);
-    EXPECT_EQ(r.err, bad.string() + ":2: error: Body 'b': mass must be >= 0 kg (got -1)\n");
+    EXPECT_EQ(r.err, bad.string() +
+                         ":2: error: Body 'b': mass must be 0 or in [1e-09, 10000] kg (got -1)\n");
     EXPECT_EQ(r.out, "");
     const CommandResult missing = cli("validate /nonexistent.xml");
     EXPECT_EQ(missing.code, 2);
-    EXPECT_NE(missing.err.find("cannot open model file"), std::string::npos);
+    EXPECT_NE(missing.err.find("model file '/nonexistent.xml' cannot be opened"),
+              std::string::npos);
 }
 
 TEST(Cli, UsageErrorsExitWithTwo) {
@@ -76,7 +78,8 @@ TEST(Cli, SchemaListsAttributesWithUnitsAndDefaults) {
     EXPECT_EQ(mass["name"], "mass");
     EXPECT_EQ(mass["unit"], "kg");
     EXPECT_EQ(mass["required"], true);
-    EXPECT_EQ(mass["bounds"], ">= 0 kg");
+    EXPECT_EQ(mass["bounds"], "0 or in [1e-09, 10000] kg");
+    EXPECT_EQ(j["Body"]["attributes"][1]["bounds"], "each in [-100, 100] m");  // center_of_mass
     const CommandResult text = cli("schema");
     EXPECT_EQ(text.code, 0);
     EXPECT_NE(text.out.find("<PinJoint>"), std::string::npos);

@@ -24,7 +24,7 @@ std::shared_ptr<AttributeTable> sampleTable() {
     t->integer("count", &Sample::count).bounds(Bounds::nonNegative());
     t->boolean("flag", &Sample::flag);
     t->text("choice", &Sample::choice).choices({"a", "b"});
-    t->vec3("point", &Sample::point).unit("m");
+    t->vec3("point", &Sample::point).unit("m").bounds(Bounds::within(100));
     t->direction("axis", &Sample::axis);
     return t;
 }
@@ -69,11 +69,29 @@ TEST(Attribute, RejectsBadValuesSayingWhatWasExpected) {
     EXPECT_EQ(parseError("mass", "1 2"), "expected 1 number");
     EXPECT_EQ(parseError("mass", ""), "expected a number, got an empty value");
     EXPECT_EQ(parseError("angle", "100", true), "must be in [-90, 90] deg (got 100)");
-    EXPECT_EQ(parseError("count", "2.5"), "expected a whole number");
+    EXPECT_EQ(parseError("count", "2.5"),
+              "expected a whole number (at most 2147483647 in magnitude)");
+    // beyond int: refused before any conversion (converting 1e300 to an integer is undefined)
+    EXPECT_EQ(parseError("count", "1e300"),
+              "expected a whole number (at most 2147483647 in magnitude)");
+    EXPECT_EQ(parseError("count", "3e9"),
+              "expected a whole number (at most 2147483647 in magnitude)");
     EXPECT_EQ(parseError("flag", "yes"), "expected true or false");
     EXPECT_EQ(parseError("choice", "c"), "'c' is not one of: a b");
     EXPECT_EQ(parseError("point", "1 2"), "expected 3 numbers");
     EXPECT_EQ(parseError("axis", "0 0 0"), "must be a non-zero direction (got a zero-length axis)");
+}
+
+TEST(Attribute, AVectorsBoundsHoldForEachOfItsNumbers) {
+    EXPECT_EQ(parseError("point", "1 1e300 0"),
+              "numbers must each be in [-100, 100] m (number 2 is 1e+300)");
+    // a direction's numbers stay where their squares are finite
+    EXPECT_EQ(parseError("axis", "1e300 0 0"),
+              "numbers must each be in [-1e+06, 1e+06] (number 1 is 1e+300)");
+    auto t = sampleTable();
+    EXPECT_EQ(t->find("point")->numberCount(), 3);
+    EXPECT_EQ(t->find("mass")->numberCount(), 1);
+    EXPECT_EQ(t->find("choice")->numberCount(), 0);
 }
 
 TEST(Attribute, DefaultsComeFromTheDefaultConstructedRecord) {
@@ -90,4 +108,12 @@ TEST(Bounds, DescribesAndContains) {
     EXPECT_FALSE(Bounds::positive().contains(0));
     EXPECT_TRUE(Bounds::nonNegative().contains(0));
     EXPECT_TRUE(Bounds::any().unbounded());
+    // 0 as "off" besides an interval (a fixed step of 0 is error control)
+    const Bounds step = Bounds::zeroOr(1e-6, 10);
+    EXPECT_EQ(step.describe("s"), "0 or in [1e-06, 10] s");
+    EXPECT_TRUE(step.contains(0));
+    EXPECT_FALSE(step.contains(1e-12));
+    EXPECT_TRUE(step.contains(1e-3));
+    EXPECT_FALSE(step.unbounded());
+    EXPECT_EQ(Bounds({0, 1, false, false}).describe(""), "in (0, 1)");
 }

@@ -34,7 +34,7 @@ TEST(Registry, SetAttributeRejectsUnknownNamesAndBadValues) {
     EXPECT_EQ(test::inputErrorOf([&] { setAttribute(r, body, "mas", "1"); }),
               "error: Body 'b': has no attribute 'mas'; did you mean 'mass'?");
     EXPECT_EQ(test::inputErrorOf([&] { setAttribute(r, body, "mass", "-2"); }),
-              "error: Body 'b': mass must be >= 0 kg (got -2)");
+              "error: Body 'b': mass must be 0 or in [1e-09, 10000] kg (got -2)");
     // only angles take _deg
     EXPECT_NE(test::inputErrorOf([&] { setAttribute(r, body, "mass_deg", "1"); }), "");
 }

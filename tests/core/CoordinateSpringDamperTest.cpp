@@ -42,8 +42,8 @@ TEST(CoordinateSpringDamper, NamesAKnownCoordinate) {
         "<CoordinateSpringDamper name=\"passive\" coordinate=\"pni\" damping=\"-1\"/>");
     const std::string message =
         test::inputErrorOf([&] { Model m(readModelString(xml, r, "m.xml"), r); });
-    EXPECT_NE(
-        message.find("m.xml:4: error: CoordinateSpringDamper 'passive': damping must be >= 0"),
-        std::string::npos)
+    EXPECT_NE(message.find("m.xml:4: error: CoordinateSpringDamper 'passive': damping must be in "
+                           "[0, 10000] N*m*s/rad (got -1)"),
+              std::string::npos)
         << message;
 }

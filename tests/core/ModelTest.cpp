@@ -72,7 +72,9 @@ TEST(Model, ChecksBoundsOfSpecsBuiltInCode) {
     b.name = "b";
     b.mass = -1;
     spec.add(b);
-    EXPECT_NE(test::inputErrorOf([&] { Model m(spec, r); }).find("Body 'b': mass must be >= 0 kg"),
+    EXPECT_NE(test::inputErrorOf([&] {
+                  Model m(spec, r);
+              }).find("Body 'b': mass must be 0 or in [1e-09, 10000] kg"),
               std::string::npos);
 }
 

@@ -164,10 +164,11 @@ TEST(RingBushing, RejectsNegativeConstants) {
     const auto r = test::deviceRegistry();
     std::string xml = kRingOnPin;
     xml.replace(xml.find("ring_orientation_deg"), 0, "stiffness=\"-1 0 0\" ");
-    EXPECT_NE(test::inputErrorOf([&] {
-                  Model m(readModelString(test::modelXml(xml), r, "b.xml"), r);
-              }).find("b.xml:6: error: RingBushing 'bushing': stiffness and damping must be >= 0"),
-              std::string::npos);
+    EXPECT_NE(
+        test::inputErrorOf([&] { Model m(readModelString(test::modelXml(xml), r, "b.xml"), r); })
+            .find("b.xml:6: error: RingBushing 'bushing': stiffness numbers must each be in "
+                  "[0, 1e+08] N/m (number 1 is -1)"),
+        std::string::npos);
 }
 
 TEST(RingBushing, StateAttributesActAsARebuiltModelWould) {

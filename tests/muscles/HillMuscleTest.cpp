@@ -203,7 +203,8 @@ TEST(HillMuscle, BadParametersAreReportedWithValueAndLine) {
     <PathPoint body="arm"/>
   </HillMuscle>)"));
     for (const char* expected :
-         {"muscle.xml:4: error: HillMuscle 'm': optimal_fiber_length must be > 0 m (got -0.01)",
+         {"muscle.xml:4: error: HillMuscle 'm': optimal_fiber_length must be in (0, 100] m (got "
+          "-0.01)",
           "muscle.xml:4: error: HillMuscle 'm': pennation_angle_deg must be in [0, 90) deg (got "
           "90)",
           "muscle.xml:4: error: HillMuscle 'm': tendon 'elastic' is not one of: rigid compliant",

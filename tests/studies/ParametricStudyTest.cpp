@@ -91,7 +91,7 @@ TEST(ParametricStudy, AFailedCaseIsRecordedAndTheOthersRun) {
     study.run((dir / "out").string(), {});
     const std::string failed = text(dir / "out/cases/bad/failed.json");
     EXPECT_NE(failed.find("setting controller.m=-1"), std::string::npos) << failed;
-    EXPECT_NE(failed.find("m must be > 0 kg"), std::string::npos) << failed;
+    EXPECT_NE(failed.find("m must be in [1e-06, 1e+12] kg (got -1)"), std::string::npos) << failed;
     const std::string summary = text(dir / "out/summary.csv");
     EXPECT_NE(summary.find("\nbad,failed,"), std::string::npos);
     EXPECT_NE(summary.find("\npassive,done,,paper_passive.xml,"), std::string::npos) << summary;

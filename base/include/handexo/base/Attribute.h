@@ -6,6 +6,7 @@
 /// checks, XML writing, generic `--set name=value` edits and `handexo schema`.
 
 #include <array>
+#include <cmath>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -36,12 +37,15 @@ enum class ValueType {
 
 std::string toString(ValueType t);
 
-/// Closed, open or half-open interval on a real value.
+/// Closed, open or half-open interval on a real value, optionally with 0 allowed besides (a
+/// value where 0 means "off", as a fixed step of 0 means error control). A vector attribute's
+/// bounds hold for each of its numbers.
 struct Bounds {
     double min = -std::numeric_limits<double>::infinity();
     double max = std::numeric_limits<double>::infinity();
     bool minInclusive = true;
     bool maxInclusive = true;
+    bool orZero = false;  ///< 0 is accepted too
 
     static Bounds any() { return {}; }
     static Bounds positive() { return {0.0, std::numeric_limits<double>::infinity(), false, true}; }
@@ -49,6 +53,12 @@ struct Bounds {
         return {0.0, std::numeric_limits<double>::infinity(), true, true};
     }
     static Bounds closed(double lo, double hi) { return {lo, hi, true, true}; }
+    /// (0, hi]
+    static Bounds positiveUpTo(double hi) { return {0.0, hi, false, true}; }
+    /// [-limit, limit]: a magnitude no model of this framework reaches (keeps squares finite)
+    static Bounds within(double limit) { return {-limit, limit, true, true}; }
+    /// 0, or [lo, hi]
+    static Bounds zeroOr(double lo, double hi) { return {lo, hi, true, true, true}; }
 
     bool contains(double x) const;
     bool unbounded() const;
@@ -101,7 +111,10 @@ public:
         return m_type == ValueType::Angle || m_type == ValueType::Angles3;
     }
     const std::string& unitName() const { return m_unit; }
+    /// The bounds each of the value's numbers must be within.
     const Bounds& valueBounds() const { return m_bounds; }
+    /// How many numbers the value has (3 for a vector, 6 for an inertia; 0 for text).
+    int numberCount() const;
     bool isRequired() const { return m_required; }
     const std::string& docText() const { return m_doc; }
     const std::string& referenceKind() const { return m_refersTo; }
@@ -184,9 +197,12 @@ public:
     Attribute& angles3(std::string name, Vec3 R::*member) {
         return addNumeric<R, Vec3, 3>(std::move(name), ValueType::Angles3, member).unit("rad");
     }
+    /// Three numbers, not all zero; each within 1e6 unless bounded otherwise (their squares
+    /// stay finite).
     template <class R>
     Attribute& direction(std::string name, Vec3 R::*member) {
-        return addNumeric<R, Vec3, 3>(std::move(name), ValueType::Direction, member);
+        return addNumeric<R, Vec3, 3>(std::move(name), ValueType::Direction, member)
+            .bounds(Bounds::within(1e6));
     }
     template <class R>
     Attribute& inertia(std::string name, Inertia6 R::*member) {
@@ -282,8 +298,11 @@ Attribute& AttributeTable::integer(std::string name, int R::*member) {
     a.m_type = ValueType::Integer;
     a.m_read = [member](Record& r, const std::vector<double>& x, const std::string&,
                         std::string& why) {
-        if (x.size() != 1 || x[0] != static_cast<double>(static_cast<long long>(x[0]))) {
-            why = "expected a whole number";
+        // within int's range before any conversion (converting 1e300 is undefined)
+        if (x.size() != 1 || !(std::abs(x[0]) <= std::numeric_limits<int>::max()) ||
+            x[0] != std::trunc(x[0])) {
+            why = "expected a whole number (at most " +
+                  std::to_string(std::numeric_limits<int>::max()) + " in magnitude)";
             return false;
         }
         static_cast<R&>(r).*member = static_cast<int>(x[0]);

@@ -17,6 +17,7 @@
 #include <stdexcept>
 
 #include "handexo/base/Component.h"
+#include "handexo/base/PhysicalLimits.h"
 #include "handexo/controllers/ControlLaw.h"
 
 namespace SimTK {
@@ -48,6 +49,11 @@ struct ControllerReport {
 
 class Controller : public Component {
 public:
+    /// Largest delay line, in readings (delay * sample_rate): the line is part of every State.
+    static constexpr double kMaxDelaySamples = 1e5;
+    /// Highest loop rate (Hz): each sample is a Simbody event that ends an integrator step, so a
+    /// run at 10 kHz takes ~7 s a simulated second here (the hardware loop ran at 155 Hz).
+    static constexpr double kMaxSampleRate = 1e4;
     ComponentKind kind() const override { return ComponentKind::Force; }
     void validate(Diagnostics& diagnostics) const override;
     void connect(ConnectContext& context) override;
@@ -117,14 +123,16 @@ void addControllerAttributes(AttributeTable& t) {
     t.reference<S>("motor", &S::motor).refersTo("Motor").doc("the motor it drives");
     t.reference<S>("load_cell", &S::load_cell).refersTo("LoadCell").doc("the load cell it reads");
     t.text<S>("ring_gear", &S::ring_gear).doc("coordinate of the ring part's gear (for IK)");
-    t.real<S>("gear_ratio", &S::gear_ratio).doc("ring gear angle / motor angle");
+    t.real<S>("gear_ratio", &S::gear_ratio)
+        .bounds(Bounds::within(limits::kRatio))
+        .doc("ring gear angle / motor angle");
     t.real<S>("sample_rate", &S::sample_rate)
         .unit("Hz")
-        .bounds(Bounds::nonNegative())
-        .doc("control loop rate; 0 runs it continuously");
+        .bounds(Bounds::closed(0, Controller::kMaxSampleRate))
+        .doc("control loop rate; 0 runs it continuously (each sample is a Simbody event)");
     t.real<S>("delay", &S::delay)
         .unit("s")
-        .bounds(Bounds::nonNegative())
+        .bounds(Bounds::closed(0, limits::kTime))
         .doc("age of the sensor readings the loop uses (sampled mode)");
 }
 }  // namespace detail

@@ -8,6 +8,7 @@
 /// lies on F's origin. Axes are given in F.
 
 #include "handexo/base/Component.h"
+#include "handexo/base/PhysicalLimits.h"
 #include "handexo/core/Body.h"
 
 namespace handexo {
@@ -36,11 +37,14 @@ void addJointFrameAttributes(AttributeTable& t) {
     t.reference<S>("child", &S::child).required().refersTo("Body").doc("child body");
     t.vec3<S>("location_in_parent", &S::location_in_parent)
         .unit("m")
+        .bounds(Bounds::within(limits::kLength))
         .doc("joint centre in the parent frame");
     t.angles3<S>("orientation_in_parent", &S::orientation_in_parent)
+        .bounds(Bounds::within(limits::kAngle))
         .doc("joint frame orientation in the parent (body-fixed x-y-z)");
     t.vec3<S>("location_in_child", &S::location_in_child)
         .unit("m")
+        .bounds(Bounds::within(limits::kLength))
         .doc("joint centre in the child frame");
 }
 }  // namespace detail

@@ -3,6 +3,7 @@
 /// A one-degree-of-freedom rotation of the child about `axis` (a direction in the joint frame F,
 /// through F's origin). Coordinate: the rotation angle, rad, right-handed about `axis`.
 
+#include "handexo/base/PhysicalLimits.h"
 #include "handexo/core/Joint.h"
 
 namespace handexo {
@@ -38,9 +39,14 @@ void addCoordinateAttributes(AttributeTable& t, const std::string& prefix,
                              std::string S::*coordinate, double S::*rangeMin, double S::*rangeMax,
                              double S::*defaultValue) {
     t.text<S>(prefix + "coordinate", coordinate).doc("coordinate name (default: the joint name)");
-    t.angle<S>(prefix + "range_min", rangeMin).doc("lower end of the anatomical range");
-    t.angle<S>(prefix + "range_max", rangeMax).doc("upper end of the anatomical range");
-    t.angle<S>(prefix + "default_value", defaultValue).doc("initial value");
+    const Bounds angles = Bounds::within(limits::kAngle);
+    t.angle<S>(prefix + "range_min", rangeMin)
+        .bounds(angles)
+        .doc("lower end of the anatomical range");
+    t.angle<S>(prefix + "range_max", rangeMax)
+        .bounds(angles)
+        .doc("upper end of the anatomical range");
+    t.angle<S>(prefix + "default_value", defaultValue).bounds(angles).doc("initial value");
 }
 /// Reports a range that is empty or a default outside it.
 void checkRange(const Component& c, Diagnostics& d, const std::string& prefix, double lo, double hi,

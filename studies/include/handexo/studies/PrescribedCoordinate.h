@@ -10,6 +10,11 @@
 /// `shape="file"` follows column `column` of a CSV or .sto table (`file`, relative to the study
 /// file; time in s; angles in rad unless the .sto says inDegrees=yes or `in_degrees="true"`)
 /// through a natural cubic spline.
+///
+/// \par Checked at build
+/// The trajectory must stay within the coordinate's declared range (its joint's range_min and
+/// range_max) and below limits::kSpeed: a prescribed motion beyond either is an error at this
+/// element's line, not a run.
 
 #include <memory>
 
@@ -17,6 +22,8 @@
 #include "handexo/studies/Trajectory.h"
 
 namespace handexo {
+
+struct CoordinateInfo;
 
 struct PrescribedCoordinateSpec : SpecOf<PrescribedCoordinateSpec> {
     static constexpr const char* kTypeName = "PrescribedCoordinate";
@@ -47,8 +54,12 @@ public:
     static std::shared_ptr<const AttributeTable> attributes();
 
 private:
+    /// Throws InputError when the trajectory leaves c's range or exceeds limits::kSpeed.
+    void checkTrajectory(const CoordinateInfo& c) const;
+
     std::string m_joint;
     std::shared_ptr<const Trajectory> m_trajectory;  // made in connect (reads the file once)
+    double m_begin = 0, m_end = 0;                   // s: where the trajectory changes
 };
 
 }  // namespace handexo
