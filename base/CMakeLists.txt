@@ -3,6 +3,7 @@
 handexo_add_library(NAME base
     SOURCES
         src/AtomicFile.cpp src/Attribute.cpp src/Component.cpp src/Diagnostics.cpp
-        src/ModelSpec.cpp src/Registry.cpp src/Table.cpp src/XmlModel.cpp
+        src/FiniteCheck.cpp
+        src/InputFile.cpp src/ModelSpec.cpp src/Registry.cpp src/Table.cpp src/XmlModel.cpp
     PUBLIC_DEPS nlohmann_json::nlohmann_json
     PRIVATE_DEPS tinyxml2::tinyxml2)

@@ -2,6 +2,7 @@
 # it builds in seconds.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
+find_package(ZLIB REQUIRED)
 handexo_add_library(NAME signal
     SOURCES
         src/Butterworth.cpp
@@ -11,6 +12,7 @@ handexo_add_library(NAME signal
         src/Interpolation.cpp
         src/LinearFilter.cpp
         src/Peaks.cpp
+        src/MatFileCheck.cpp
         src/Recording.cpp
         src/ResamplePoly.cpp
         src/SessionComparison.cpp
@@ -21,4 +23,4 @@ handexo_add_library(NAME signal
         src/SessionSynthesis.cpp
         src/ZeroPhaseFilter.cpp
     PUBLIC_DEPS handexo::base Eigen3::Eigen
-    PRIVATE_DEPS PkgConfig::MATIO)
+    PRIVATE_DEPS PkgConfig::MATIO ZLIB::ZLIB)

@@ -1,15 +1,16 @@
 #include "handexo/base/Table.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include "handexo/base/AtomicFile.h"
 #include "handexo/base/Diagnostics.h"
+#include "handexo/base/InputFile.h"
 
 namespace handexo {
 
@@ -45,15 +46,15 @@ void writeRows(const Table& t, char separator, std::ostream& out) {
     for (std::size_t c = 0; c < t.columnCount(); ++c)
         out << (c ? std::string(1, separator) : "") << t.columns()[c];
     out << '\n';
-    // std::to_chars with precision 15 writes what printf's %.15g does, several times faster
+    // std::to_chars without a precision writes the shortest text that reads back to the same
+    // double (at most 17 digits), several times faster than printf
     std::string line;
     char buffer[32];
     for (std::size_t r = 0; r < t.rowCount(); ++r) {
         line.clear();
         for (std::size_t c = 0; c < t.columnCount(); ++c) {
             if (c) line += separator;
-            const auto end = std::to_chars(buffer, buffer + sizeof buffer, t.at(r, c),
-                                           std::chars_format::general, 15);
+            const auto end = std::to_chars(buffer, buffer + sizeof buffer, t.at(r, c));
             line.append(buffer, end.ptr);
         }
         line += '\n';
@@ -88,6 +89,12 @@ std::vector<std::string> split(const std::string& line, bool csv) {
 
 }  // namespace
 
+std::string formatNumber(double x) {
+    char buffer[32];
+    const auto end = std::to_chars(buffer, buffer + sizeof buffer, x);
+    return std::string(buffer, end.ptr);
+}
+
 std::string toCsv(const Table& table) {
     std::ostringstream out;
     writeRows(table, ',', out);
@@ -111,16 +118,52 @@ void writeSto(const Table& table, const std::string& path) {
 }
 
 Table readTable(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(SourceLocation{path, 0}, "", "", "cannot open table file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parseTable(text.str(), path);
+    return parseTable(
+        readInputFile(path, readLimits().maxDataBytes, "HANDEXO_MAX_DATA_BYTES", {}, "table file"),
+        path);
 }
 
+namespace {
+
+// what no text table holds: a NUL byte (a binary or corrupt file) and a UTF-16/32 byte-order
+// mark. A UTF-8 byte-order mark (spreadsheets write one) is accepted and skipped on purpose.
+std::size_t checkEncoding(const std::string& text, const std::string& fileName) {
+    const auto starts = [&](const char* bom, std::size_t n) {
+        return text.size() >= n && text.compare(0, n, bom, n) == 0;
+    };
+    if (starts("\x00\x00\xFE\xFF", 4) || starts("\xFF\xFE", 2) || starts("\xFE\xFF", 2))
+        throw InputError(SourceLocation{fileName, 1}, "", "",
+                         "the file is UTF-16 or UTF-32 text (its byte-order mark says so); "
+                         "expected UTF-8 or ASCII");
+    const std::size_t nul = text.find('\0');
+    if (nul != std::string::npos) {
+        const int line = 1 + int(std::count(text.begin(), text.begin() + nul, '\n'));
+        throw InputError(SourceLocation{fileName, line}, "", "",
+                         "a NUL byte (at byte " + std::to_string(nul) +
+                             "): a binary or corrupt file, not a text table");
+    }
+    return starts("\xEF\xBB\xBF", 3) ? 3 : 0;
+}
+
+// a field as a number: the whole field, or nan/inf as the writers write them; "" when it is
+// one, else what is wrong with it
+std::string toNumber(const std::string& field, double& x) {
+    const char* first = field.data();
+    const char* last = first + field.size();
+    if (first != last && *first == '+') ++first;  // from_chars takes no '+'
+    const auto r = std::from_chars(first, last, x);
+    if (r.ec == std::errc::result_out_of_range && r.ptr == last)
+        return "is out of range (beyond a finite double)";
+    return r.ec == std::errc() && r.ptr == last && first != last ? "" : "is not a number";
+}
+
+}  // namespace
+
 Table parseTable(const std::string& text, const std::string& fileName) {
+    const ReadLimits& limits = readLimits();
     Diagnostics diagnostics;
-    std::istringstream in(text);
+    const std::size_t begin = checkEncoding(text, fileName);
+    std::istringstream in(begin ? text.substr(begin) : text);
     std::string line;
     int lineNumber = 0;
     bool sto = endsWith(fileName, ".sto") || endsWith(fileName, ".mot") ||
@@ -128,10 +171,20 @@ Table parseTable(const std::string& text, const std::string& fileName) {
     std::string name = "handexo";
     bool inDegrees = false;
     long declaredRows = -1;
+    // every line through here: the line limit, and no line is read past the row limit
+    auto nextLine = [&]() -> bool {
+        if (!std::getline(in, line)) return false;
+        ++lineNumber;
+        if (line.size() > limits.maxLineBytes)
+            throw InputError(SourceLocation{fileName, lineNumber}, "", "",
+                             "a line of " + std::to_string(line.size()) +
+                                 " bytes, more than the limit of " +
+                                 std::to_string(limits.maxLineBytes) + " (HANDEXO_MAX_LINE_BYTES)");
+        return true;
+    };
     if (sto) {
         bool ended = false;
-        while (std::getline(in, line)) {
-            ++lineNumber;
+        while (nextLine()) {
             if (!line.empty() && line.back() == '\r') line.pop_back();
             if (line == "endheader") {
                 ended = true;
@@ -139,7 +192,11 @@ Table parseTable(const std::string& text, const std::string& fileName) {
             }
             if (lineNumber == 1 && line.find('=') == std::string::npos) name = line;
             if (line.rfind("inDegrees=", 0) == 0) inDegrees = line.substr(10) == "yes";
-            if (line.rfind("nRows=", 0) == 0) declaredRows = std::atol(line.c_str() + 6);
+            if (line.rfind("nRows=", 0) == 0) {
+                char* end = nullptr;
+                declaredRows = std::strtol(line.c_str() + 6, &end, 10);
+                if (*end != '\0' || declaredRows < 0) declaredRows = -1;
+            }
         }
         if (!ended) {
             diagnostics.error({fileName, lineNumber}, "", "",
@@ -147,18 +204,24 @@ Table parseTable(const std::string& text, const std::string& fileName) {
             diagnostics.throwIfErrors();
         }
     }
-    if (!std::getline(in, line)) {
+    if (!nextLine()) {
         diagnostics.error({fileName, lineNumber + 1}, "", "", "expected a line of column names");
         diagnostics.throwIfErrors();
     }
-    ++lineNumber;
     Table table(split(line, !sto));
+    if (table.columnCount() > limits.maxColumns)
+        throw InputError(SourceLocation{fileName, lineNumber}, "", "",
+                         std::to_string(table.columnCount()) + " columns, more than the limit of " +
+                             std::to_string(limits.maxColumns) + " (HANDEXO_MAX_COLUMNS)");
     table.name = name;
     table.inDegrees = inDegrees;
     std::vector<double> row(table.columnCount());
-    while (std::getline(in, line) && !diagnostics.full()) {
-        ++lineNumber;
+    while (!diagnostics.full() && nextLine()) {
         if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+        if (table.rowCount() >= limits.maxRows)
+            throw InputError(
+                SourceLocation{fileName, lineNumber}, "", "",
+                "more than " + std::to_string(limits.maxRows) + " rows (HANDEXO_MAX_ROWS)");
         const auto fields = split(line, !sto);
         if (fields.size() != table.columnCount()) {
             diagnostics.error({fileName, lineNumber}, "", "",
@@ -166,16 +229,17 @@ Table parseTable(const std::string& text, const std::string& fileName) {
                                   std::to_string(fields.size()));
             continue;
         }
+        bool good = true;
         for (std::size_t c = 0; c < fields.size(); ++c) {
-            char* end = nullptr;
-            row[c] = std::strtod(fields[c].c_str(), &end);
-            if (fields[c].empty() || *end != '\0') {
+            const std::string why = toNumber(fields[c], row[c]);
+            if (!why.empty()) {
+                good = false;
                 diagnostics.error(
                     {fileName, lineNumber}, "", "",
-                    "column '" + table.columns()[c] + "': '" + fields[c] + "' is not a number");
+                    "column '" + table.columns()[c] + "': '" + fields[c] + "' " + why);
             }
         }
-        table.appendRow(row);
+        if (good) table.appendRow(row);
     }
     if (declaredRows >= 0 && !diagnostics.hasErrors() &&
         static_cast<std::size_t>(declaredRows) != table.rowCount()) {

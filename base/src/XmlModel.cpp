@@ -3,11 +3,11 @@
 #include <tinyxml2.h>
 
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <sstream>
 
 #include "handexo/base/AtomicFile.h"
+#include "handexo/base/InputFile.h"
 
 namespace handexo {
 
@@ -24,6 +24,7 @@ public:
         : m_registry(registry), m_out(out), m_diagnostics(diagnostics) {}
 
     void readFile(const std::string& path, const SourceLocation& includedFrom) {
+        const bool included = !includedFrom.file.empty();
         std::error_code ec;
         const fs::path canonical = fs::weakly_canonical(fs::absolute(path), ec);
         for (const auto& open : m_stack) {
@@ -33,18 +34,28 @@ public:
                 return;
             }
         }
-        std::ifstream in(path, std::ios::binary);
-        if (!in) {
-            const std::string what = includedFrom.file.empty() ? "cannot open model file '"
-                                                               : "cannot open included file '";
-            m_diagnostics.error(includedFrom.file.empty() ? SourceLocation{path, 0} : includedFrom,
-                                "", "", what + path + "'");
+        const ReadLimits& limits = readLimits();
+        if (int(m_stack.size()) > limits.maxIncludeDepth) {
+            m_diagnostics.error(
+                includedFrom, "include", "",
+                "includes nest deeper than " + std::to_string(limits.maxIncludeDepth) +
+                    " files (HANDEXO_MAX_INCLUDE_DEPTH); not reading '" + path + "'");
             return;
         }
-        std::ostringstream text;
-        text << in.rdbuf();
+        std::string text;
+        try {
+            text = readInputFile(path, limits.maxModelBytes, "HANDEXO_MAX_MODEL_BYTES",
+                                 includedFrom, included ? "included file" : "model file");
+        } catch (const InputError& e) {
+            for (const auto& d : e.diagnostics()) {
+                Diagnostic named = d;
+                if (included) named.componentType = "include";
+                m_diagnostics.error(named);
+            }
+            return;
+        }
         m_stack.push_back(canonical);
-        readText(text.str(), path);
+        readText(text, path);
         m_stack.pop_back();
     }
 
@@ -133,7 +144,9 @@ private:
         }
         fs::path target(file);
         if (target.is_relative()) target = fs::path(where.file).parent_path() / target;
-        readFile(target.lexically_normal().string(), where);
+        target = target.lexically_normal();
+        if (target.filename().empty() && target.has_parent_path()) target = target.parent_path();
+        readFile(target.string(), where);
     }
 
     // attributes and child elements of a component (hasName) or of one of its children

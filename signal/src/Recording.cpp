@@ -2,12 +2,15 @@
 
 #include <matio.h>
 
-#include <filesystem>
-#include <fstream>
+#include <cerrno>
+#include <cstdio>
 #include <memory>
+#include <mutex>
 #include <sstream>
 
+#include "MatFileCheck.h"
 #include "handexo/base/AtomicFile.h"
+#include "handexo/base/InputFile.h"
 
 namespace handexo::signal {
 
@@ -53,6 +56,7 @@ using MatVar = std::unique_ptr<matvar_t, VarFreer>;
 bool numericVector(const matvar_t& v, std::vector<double>& out) {
     if (v.rank != 2 || (v.dims[0] != 1 && v.dims[1] != 1) || v.isComplex || !v.data) return false;
     const std::size_t n = v.dims[0] * v.dims[1];
+    if (n * std::size_t(v.data_size) > v.nbytes) return false;  // less data than declared
     out.resize(n);
     auto copy = [&](auto* p) {
         for (std::size_t i = 0; i < n; ++i) out[i] = static_cast<double>(p[i]);
@@ -94,13 +98,27 @@ bool numericVector(const matvar_t& v, std::vector<double>& out) {
     return true;
 }
 
+// matio's messages, kept for ours instead of printed (and never an abort: matio's default for
+// an error-level message)
+thread_local std::string matioMessage;
+void keepMatioMessage(int, char* message) {
+    matioMessage = message ? message : "";
+}
+
 Recording readMat(const std::string& path) {
+    static std::once_flag logging;
+    std::call_once(logging, [] { Mat_LogInitFunc("handexo", keepMatioMessage); });
+    // every declared size checked against the file and the limits before matio allocates
+    const ReadLimits& limits = readLimits();
+    checkMatFile(
+        readInputFile(path, limits.maxDataBytes, "HANDEXO_MAX_DATA_BYTES", {}, "recording file"),
+        path, limits);
+    matioMessage.clear();
     std::unique_ptr<mat_t, MatCloser> mat(Mat_Open(path.c_str(), MAT_ACC_RDONLY));
-    if (!mat) {
-        if (!std::ifstream(path))
-            throw InputError(SourceLocation{path, 0}, "", "", "cannot open recording file");
-        throw InputError(SourceLocation{path, 0}, "", "", "not a MATLAB .mat file matio can read");
-    }
+    if (!mat)
+        throw InputError(SourceLocation{path, 0}, "", "",
+                         "not a MATLAB .mat file matio can read" +
+                             (matioMessage.empty() ? "" : " (" + matioMessage + ")"));
     std::vector<std::string> names;
     std::vector<std::vector<double>> columns;
     Diagnostics d;
@@ -118,8 +136,12 @@ Recording readMat(const std::string& path) {
         columns.push_back(std::move(x));
     };
     while (MatVar info{Mat_VarReadNextInfo(mat.get())}) {
+        if (!info->name) continue;
         MatVar v{Mat_VarRead(mat.get(), info->name)};
-        if (!v) continue;
+        if (!v)
+            throw InputError(SourceLocation{path, 0}, "", "",
+                             std::string("variable '") + info->name + "' cannot be read" +
+                                 (matioMessage.empty() ? "" : " (" + matioMessage + ")"));
         if (v->class_type == MAT_C_STRUCT && v->rank == 2 && v->dims[0] * v->dims[1] == 1) {
             const unsigned n = Mat_VarGetNumberOfFields(v.get());
             char* const* fields = Mat_VarGetStructFieldnames(v.get());
@@ -175,14 +197,12 @@ const std::vector<double>& Recording::require(const std::string& name,
 
 Recording readRecording(const std::string& path) {
     if (endsWith(path, ".mat")) return readMat(path);
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(SourceLocation{path, 0}, "", "", "cannot open recording file");
-    std::ostringstream text;
-    text << in.rdbuf();
+    const std::string text = readInputFile(path, readLimits().maxDataBytes,
+                                           "HANDEXO_MAX_DATA_BYTES", {}, "recording file");
     Recording r;
     r.file = path;
-    r.table = parseTable(text.str(), path);
-    locateRows(text.str(), path, r);
+    r.table = parseTable(text, path);
+    locateRows(text, path, r);
     return r;
 }
 
@@ -191,7 +211,7 @@ void writeMat(const Table& table, const std::string& path) {
     {
         std::unique_ptr<mat_t, MatCloser> mat(
             Mat_CreateVer(temporary.c_str(), nullptr, MAT_FT_MAT5));
-        if (!mat) throw std::runtime_error("cannot create '" + temporary + "'");
+        if (!mat) throw IoError(path, errno, "its temporary file '" + temporary + "'");
         for (std::size_t c = 0; c < table.columnCount(); ++c) {
             std::string name = table.columns()[c];
             for (auto& ch : name)
@@ -201,10 +221,11 @@ void writeMat(const Table& table, const std::string& path) {
             MatVar v{Mat_VarCreate(name.c_str(), MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, data.data(),
                                    MAT_F_DONT_COPY_DATA)};
             if (!v || Mat_VarWrite(mat.get(), v.get(), MAT_COMPRESSION_ZLIB) != 0)
-                throw std::runtime_error("cannot write variable '" + name + "' to " + temporary);
+                throw IoError(path, errno ? errno : EIO, "variable '" + name + "'");
         }
     }
-    std::filesystem::rename(temporary, path);
+    if (std::rename(temporary.c_str(), path.c_str()) != 0)
+        throw IoError(path, errno, "renaming '" + temporary + "' onto it");
 }
 
 }  // namespace handexo::signal

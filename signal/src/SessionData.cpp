@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "Format.h"
+#include "handexo/base/PhysicalLimits.h"
 
 namespace handexo::signal {
 
@@ -16,6 +17,38 @@ void checkFinite(const Recording& r, const std::vector<double>& x, const std::st
                              "column '" + column + "' " + (r.mat ? r.rowName(i) + " " : "") +
                                  "is " + num(x[i]) + "; expected a finite number");
 }
+
+void checkMagnitude(const Recording& r, const std::vector<double>& x, const std::string& column,
+                    double limit, const std::string& unit) {
+    for (std::size_t i = 0; i < x.size(); ++i)
+        if (!(std::abs(x[i]) <= limit))
+            throw InputError(r.where(i), "", "",
+                             "column '" + column + "' " + (r.mat ? r.rowName(i) + " " : "") +
+                                 "is " + num(x[i]) + " " + unit + "; expected at most " +
+                                 num(limit) + " " + unit + " in magnitude");
+}
+
+namespace {
+// the recording a Session attribute names: a file that cannot be read at all is reported at the
+// session file's line too
+Recording readNamed(const SessionSettings& settings, const std::string& attribute,
+                    const std::string& file) {
+    const SessionSpec& s = settings.session;
+    try {
+        return readRecording(settings.resolve(file));
+    } catch (const InputError& e) {
+        const auto& ds = e.diagnostics();
+        const bool wholeFile = ds.size() == 1 && ds.front().where.line == 0;
+        if (!wholeFile || s.where.file.empty()) throw;
+        const std::string& message = ds.front().message;
+        const std::string& path = ds.front().where.file;
+        // "recording file 'P' cannot be opened" names the file already; other messages do not
+        const bool named = message.find("'" + path + "'") != std::string::npos;
+        throw InputError(s.where, SessionSpec::kTypeName, s.name,
+                         attribute + ": " + (named || path.empty() ? "" : path + ": ") + message);
+    }
+}
+}  // namespace
 
 void checkTime(const Recording& r, const std::vector<double>& t, const std::string& column,
                double nominalRate, double tolerance, const std::string& rateAttribute,
@@ -58,7 +91,7 @@ DeviceData readDeviceData(const SessionSettings& settings) {
     if (s.device.empty())
         throw InputError(s.where, SessionSpec::kTypeName, s.name,
                          "no device file (set device, or give --device)");
-    const Recording r = readRecording(settings.resolve(s.device));
+    const Recording r = readNamed(settings, "device", s.device);
     DeviceData d;
     d.file = r.file;
     d.time = r.require(s.time_column, "the time (Session time_column)");
@@ -75,6 +108,10 @@ DeviceData readDeviceData(const SessionSettings& settings) {
     double toRad = 1.0;
     if (s.position_unit == "deg") toRad = M_PI / 180;
     if (s.position_unit == "ticks") toRad = 2 * M_PI / s.ticks_per_revolution;
+    // values no device records: the filters and squares downstream would overflow on them
+    checkMagnitude(r, d.position, s.position_column, limits::kAngle / toRad, s.position_unit);
+    for (int k = 0; k < 3; ++k)
+        checkMagnitude(r, d.force[k], *forceColumns[k], limits::kForce, "N");
     for (auto& p : d.position) p *= toRad;
     return d;
 }
@@ -83,7 +120,7 @@ EmgData readEmgData(const SessionSettings& settings) {
     const SessionSpec& s = settings.session;
     EmgData e;
     if (s.emg.empty()) return e;
-    const Recording r = readRecording(settings.resolve(s.emg));
+    const Recording r = readNamed(settings, "emg", s.emg);
     e.file = r.file;
     e.time = r.require(s.emg_time_column, "the EMG time (Session emg_time_column)");
     auto pairs = emgChannelColumns(s.emg_channels);
@@ -99,7 +136,10 @@ EmgData readEmgData(const SessionSettings& settings) {
     }
     checkTime(r, e.time, s.emg_time_column, s.emg_rate, s.emg_rate_tolerance, "emg_rate",
               "emg_rate_tolerance");
-    for (std::size_t c = 0; c < pairs.size(); ++c) checkFinite(r, e.values[c], pairs[c].second);
+    for (std::size_t c = 0; c < pairs.size(); ++c) {
+        checkFinite(r, e.values[c], pairs[c].second);
+        checkMagnitude(r, e.values[c], pairs[c].second, kMaxEmg, "(EMG units)");
+    }
     return e;
 }
 

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "handexo/base/AtomicFile.h"
+#include "handexo/base/FiniteCheck.h"
 
 namespace handexo::signal {
 
@@ -36,8 +37,28 @@ std::vector<Figure> sessionFigures(const ProcessedSession& session) {
     return figures;
 }
 
+void checkProcessedSession(const ProcessedSession& session) {
+    std::string problem;
+    for (const auto& [name, table] :
+         {std::pair<const char*, const Table*>{"cycles.csv", &session.cycleTable},
+          {"signals.csv", &session.signalTable}})
+        for (const NonFinite& f : findNonFinite(*table))
+            if (problem.empty())
+                problem = std::string(name) + " column '" + f.column + "' (" +
+                          std::to_string(f.count) + " values, the first in row " +
+                          std::to_string(f.row + 1) + ")";
+    const auto keys = findNonFinite(session.summary);
+    if (problem.empty() && !keys.empty()) problem = "session_summary.json key '" + keys[0] + "'";
+    if (!problem.empty())
+        throw InputError(SourceLocation{session.summary.value("device_file", std::string()), 0}, "",
+                         "",
+                         "processing this session gave numbers that are not finite in " + problem +
+                             ": values too large for the filters? Nothing was written");
+}
+
 void writeProcessedSession(const ProcessedSession& session, const std::string& dir,
                            std::vector<std::string>& warnings) {
+    checkProcessedSession(session);
     std::filesystem::create_directories(dir);
     writeCsv(session.cycleTable, dir + "/cycles.csv");
     writeSto(session.cycleTable, dir + "/cycles.sto");

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "Format.h"
+#include "handexo/base/PhysicalLimits.h"
 #include "handexo/base/XmlModel.h"
 
 namespace handexo::signal {
@@ -21,7 +22,7 @@ std::shared_ptr<const AttributeTable> sessionAttributes() {
         .choices({"rad", "deg", "ticks"})
         .doc("unit of the motor position (ticks: raw encoder counts)");
     t->integer("ticks_per_revolution", &S::ticks_per_revolution)
-        .bounds(Bounds::positive())
+        .bounds(Bounds::closed(1, 1e9))
         .doc("encoder ticks per revolution, for position_unit=ticks");
     t->text("force_x_column", &S::force_x_column).doc("device file column of force x, N");
     t->text("force_y_column", &S::force_y_column).doc("device file column of force y, N");
@@ -31,11 +32,11 @@ std::shared_ptr<const AttributeTable> sessionAttributes() {
         .doc("EMG channels NAME or NAME=COLUMN, space-separated; empty: all but time");
     t->real("device_rate", &S::device_rate)
         .unit("Hz")
-        .bounds(Bounds::positive())
+        .bounds(Bounds::positiveUpTo(limits::kRate))
         .doc("nominal sample rate of the device file");
     t->real("emg_rate", &S::emg_rate)
         .unit("Hz")
-        .bounds(Bounds::positive())
+        .bounds(Bounds::positiveUpTo(limits::kRate))
         .doc("nominal sample rate of the EMG file");
     t->real("rate_tolerance", &S::rate_tolerance)
         .bounds(Bounds::closed(0, 1))
@@ -52,52 +53,64 @@ std::shared_ptr<const AttributeTable> sessionAttributes() {
 std::shared_ptr<const AttributeTable> processingAttributes() {
     using P = ProcessingSpec;
     auto t = AttributeTable::forRecord<P>();
-    t->real("rate", &P::rate).unit("Hz").bounds(Bounds::positive()).doc("common uniform rate");
+    t->real("rate", &P::rate)
+        .unit("Hz")
+        .bounds(Bounds::positiveUpTo(limits::kRate))
+        .doc("common uniform rate");
     t->integer("position_order", &P::position_order)
         .bounds(Bounds::closed(1, 12))
         .doc("Butterworth order of the motor position low-pass");
     t->real("position_cutoff", &P::position_cutoff)
         .unit("Hz")
-        .bounds(Bounds::positive())
+        .bounds(Bounds::positiveUpTo(limits::kRate))
         .doc("cutoff of the motor position low-pass");
     t->integer("force_order", &P::force_order)
         .bounds(Bounds::closed(1, 12))
         .doc("Butterworth order of the force low-pass");
     t->real("force_cutoff", &P::force_cutoff)
         .unit("Hz")
-        .bounds(Bounds::positive())
+        .bounds(Bounds::positiveUpTo(limits::kRate))
         .doc("cutoff of the force low-pass");
     t->text("bias", &P::bias)
         .choices({"mean", "given", "none"})
         .doc("force bias: mean of the first bias_samples, the given bias_x/y/z, or none");
     t->integer("bias_samples", &P::bias_samples)
-        .bounds(Bounds::positive())
+        .bounds(Bounds::closed(1, 1e8))
         .doc("device samples averaged for the force bias");
-    t->real("bias_x", &P::bias_x).unit("N").doc("force x bias when bias=given");
-    t->real("bias_y", &P::bias_y).unit("N").doc("force y bias when bias=given");
-    t->real("bias_z", &P::bias_z).unit("N").doc("force z bias when bias=given");
+    t->real("bias_x", &P::bias_x)
+        .unit("N")
+        .bounds(Bounds::within(limits::kForce))
+        .doc("force x bias when bias=given");
+    t->real("bias_y", &P::bias_y)
+        .unit("N")
+        .bounds(Bounds::within(limits::kForce))
+        .doc("force y bias when bias=given");
+    t->real("bias_z", &P::bias_z)
+        .unit("N")
+        .bounds(Bounds::within(limits::kForce))
+        .doc("force z bias when bias=given");
     t->integer("emg_highpass_order", &P::emg_highpass_order)
         .bounds(Bounds::closed(1, 12))
         .doc("Butterworth order of the EMG high-pass");
     t->real("emg_highpass", &P::emg_highpass)
         .unit("Hz")
-        .bounds(Bounds::positive())
+        .bounds(Bounds::positiveUpTo(limits::kRate))
         .doc("cutoff of the EMG high-pass");
     t->integer("emg_lowpass_order", &P::emg_lowpass_order)
         .bounds(Bounds::closed(1, 12))
         .doc("Butterworth order of the EMG low-pass");
     t->real("emg_lowpass", &P::emg_lowpass)
         .unit("Hz")
-        .bounds(Bounds::positive())
+        .bounds(Bounds::positiveUpTo(limits::kRate))
         .doc("cutoff of the EMG low-pass (below half the EMG rate)");
     t->integer("rms_window", &P::rms_window)
-        .bounds(Bounds::positive())
+        .bounds(Bounds::closed(1, 1e6))
         .doc("samples of the moving RMS envelope at `rate`");
     t->text("normalise_to", &P::normalise_to)
         .doc("EMG channel whose cycle-mean envelope maximum becomes 1; empty: no normalisation");
     t->real("peak_distance", &P::peak_distance)
         .unit("s")
-        .bounds(Bounds::positive())
+        .bounds(Bounds::positiveUpTo(limits::kTime))
         .doc("shortest time between two detected full extensions");
     t->angle("peak_prominence", &P::peak_prominence)
         .bounds(Bounds::nonNegative())
@@ -165,8 +178,8 @@ ModelSpec defaultSessionSpec() {
     return spec;
 }
 
-ModelSpec readSessionSpec(const std::string& path) {
-    ModelSpec spec = readModelFile(path, sessionRegistry());
+namespace {
+ModelSpec sessionSpecOf(const ModelSpec& spec, const std::string& path) {
     ModelSpec out = defaultSessionSpec();
     out.sourceFile = path;
     Diagnostics diagnostics;
@@ -187,6 +200,15 @@ ModelSpec readSessionSpec(const std::string& path) {
     }
     diagnostics.throwIfErrors();
     return out;
+}
+}  // namespace
+
+ModelSpec readSessionSpec(const std::string& path) {
+    return sessionSpecOf(readModelFile(path, sessionRegistry()), path);
+}
+
+ModelSpec readSessionString(const std::string& xml, const std::string& fileName) {
+    return sessionSpecOf(readModelString(xml, sessionRegistry(), fileName), fileName);
 }
 
 ComponentSpec* findSessionElement(ModelSpec& spec, const std::string& key) {

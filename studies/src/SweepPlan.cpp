@@ -168,6 +168,13 @@ SweepPlan planSweep(const SweepSpec& spec, const std::string& sourceFile) {
         for (std::size_t k = 0; k < values[0].size(); ++k)
             combinations.emplace_back(values.size(), k);
     } else {
+        double product = 1;  // in double: a grid's size may be beyond any integer
+        for (const auto& v : values) product *= double(v.size());
+        if (product > SweepPlan::kMaxCases)
+            fail(spec.axes.front(), "the grid of the axes has " + formatValue(product) +
+                                        " cases, more than the " +
+                                        formatValue(SweepPlan::kMaxCases) +
+                                        " a sweep may have (each case is a folder of files)");
         std::vector<std::size_t> index(values.size(), 0);
         while (true) {
             combinations.push_back(index);
@@ -192,8 +199,8 @@ SweepPlan planSweep(const SweepSpec& spec, const std::string& sourceFile) {
     return plan;
 }
 
-SweepPlan readSweepFile(const std::string& path, const Registry& registry) {
-    const ModelSpec spec = readModelFile(path, registry);
+namespace {
+SweepPlan planOf(const ModelSpec& spec, const std::string& path) {
     const SweepSpec* sweep = nullptr;
     int count = 0;
     for (std::size_t i = 0; i < spec.size(); ++i)
@@ -210,6 +217,16 @@ SweepPlan readSweepFile(const std::string& path, const Registry& registry) {
     Sweep(*sweep).validate(diagnostics);
     diagnostics.throwIfErrors();
     return planSweep(*sweep, path);
+}
+}  // namespace
+
+SweepPlan readSweepFile(const std::string& path, const Registry& registry) {
+    return planOf(readModelFile(path, registry), path);
+}
+
+SweepPlan readSweepString(const std::string& xml, const Registry& registry,
+                          const std::string& fileName) {
+    return planOf(readModelString(xml, registry, fileName), fileName);
 }
 
 std::vector<std::size_t> SweepPlan::shard(int k, int n) const {

@@ -134,5 +134,6 @@ TEST(SessionCommands, SynthesizeFromARunThenProcessAndCompare) {
     const CommandResult missing = cli("compare --sim " + (dir / "nothing").string() +
                                       " --session " + (dir / "processed").string());
     EXPECT_EQ(missing.code, 2);
-    EXPECT_NE(missing.err.find("cannot open table file"), std::string::npos) << missing.err;
+    EXPECT_NE(missing.err.find("cannot be opened: No such file or directory"), std::string::npos)
+        << missing.err;
 }

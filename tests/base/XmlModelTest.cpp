@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "core/CoreTestUtil.h"
+#include "handexo/base/InputFile.h"
 #include "handexo/base/XmlModel.h"
 #include "handexo/core/Body.h"
 
@@ -80,7 +81,7 @@ TEST(XmlModel, NonNumericAndNonFiniteNumbers) {
 
 TEST(XmlModel, ValuesOutOfBounds) {
     EXPECT_EQ(errorsOf("<Body name=\"b\" mass=\"-0.1\"/>"),
-              "m.xml:2: error: Body 'b': mass must be >= 0 kg (got -0.1)");
+              "m.xml:2: error: Body 'b': mass must be 0 or in [1e-09, 10000] kg (got -0.1)");
     EXPECT_EQ(errorsOf("<Body name=\"b\" mass=\"1\" inertia=\"1 1 -1 0 0 0\"/>\n"
                        "<WeldJoint name=\"w\" parent=\"ground\" child=\"b\"/>")
                   .rfind("m.xml:2: error: Body 'b': inertia must be positive definite", 0),
@@ -142,11 +143,47 @@ TEST(XmlModel, IncludeCycleAndMissingInclude) {
                   (dir / "a.xml").string() + "' is already being read");
     writeFile(dir / "c.xml", test::modelXml("<include file=\"missing.xml\"/>"));
     EXPECT_EQ(test::inputErrorOf([&] { readModelFile(dir / "c.xml", r); }),
-              (dir / "c.xml").string() + ":2: error: cannot open included file '" +
-                  (dir / "missing.xml").string() + "'");
+              (dir / "c.xml").string() + ":2: error: include: included file '" +
+                  (dir / "missing.xml").string() + "' cannot be opened: No such file or directory");
     EXPECT_EQ(test::inputErrorOf([&] { readModelFile(dir / "none.xml", r); }),
-              (dir / "none.xml").string() + ": error: cannot open model file '" +
-                  (dir / "none.xml").string() + "'");
+              (dir / "none.xml").string() + ": error: model file '" + (dir / "none.xml").string() +
+                  "' cannot be opened: No such file or directory");
+}
+
+TEST(XmlModel, IncludesThatAreNoFilesOrTooLargeOrTooDeepNameTheIncludingLine) {
+    const fs::path dir = fs::temp_directory_path() / "handexo_xml_limits";
+    const auto r = test::coreRegistry();
+    writeFile(dir / "zero.xml", test::modelXml("\n<include file=\"/dev/zero\"/>"));
+    EXPECT_EQ(test::inputErrorOf([&] { readModelFile(dir / "zero.xml", r); }),
+              (dir / "zero.xml").string() +
+                  ":3: error: include: included file '/dev/zero' is not a regular file (a "
+                  "device, pipe or socket)");
+    writeFile(dir / "folder.xml", test::modelXml("<include file=\".\"/>"));
+    EXPECT_EQ(test::inputErrorOf([&] { readModelFile(dir / "folder.xml", r); }),
+              (dir / "folder.xml").string() + ":2: error: include: included file '" + dir.string() +
+                  "' is a directory, not a file");
+    // a chain of includes one deeper than the limit
+    const ReadLimits saved = readLimits();
+    ReadLimits shallow = saved;
+    shallow.maxIncludeDepth = 3;
+    shallow.maxModelBytes = 200;
+    for (int i = 0; i < 5; ++i)
+        writeFile(dir / ("chain" + std::to_string(i) + ".xml"),
+                  test::modelXml("<include file=\"chain" + std::to_string(i + 1) + ".xml\"/>"));
+    writeFile(dir / "chain5.xml", test::modelXml(""));
+    writeFile(dir / "big.xml", test::modelXml(std::string(300, ' ')));
+    writeFile(dir / "includes_big.xml", test::modelXml("<include file=\"big.xml\"/>"));
+    setReadLimits(shallow);
+    const std::string deep = test::inputErrorOf([&] { readModelFile(dir / "chain0.xml", r); });
+    const std::string big = test::inputErrorOf([&] { readModelFile(dir / "includes_big.xml", r); });
+    setReadLimits(saved);
+    EXPECT_EQ(deep, (dir / "chain3.xml").string() +
+                        ":2: error: include: includes nest deeper than 3 files "
+                        "(HANDEXO_MAX_INCLUDE_DEPTH); not reading '" +
+                        (dir / "chain4.xml").string() + "'");
+    EXPECT_EQ(big, (dir / "includes_big.xml").string() + ":2: error: include: included file '" +
+                       (dir / "big.xml").string() +
+                       "' is 334 bytes, more than the limit of 200 (HANDEXO_MAX_MODEL_BYTES)");
 }
 
 TEST(XmlModel, WrittenFilesReadBackAndWriteAtomically) {

@@ -63,9 +63,10 @@ TEST(Recording, MissingColumnNamesTheHeaderAndTheChoices) {
                   "file has: time, motor_positon, Fz); did you mean 'motor_positon'?");
     EXPECT_NE(test::inputErrorOf([] {
                   readRecording("/nonexistent/x.mat");
-              }).find("cannot open recording file"),
+              }).find("recording file '/nonexistent/x.mat' cannot be opened"),
               std::string::npos);
     const std::string notMat = writeFile("bad.mat", "not a mat file");
-    EXPECT_NE(test::inputErrorOf([&] { readRecording(notMat); }).find("not a MATLAB .mat file"),
-              std::string::npos);
+    EXPECT_NE(
+        test::inputErrorOf([&] { readRecording(notMat); }).find("not a MATLAB level-5 .mat file"),
+        std::string::npos);
 }

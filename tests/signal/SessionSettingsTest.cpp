@@ -74,7 +74,7 @@ TEST(SessionSettings, ErrorsNameFileAndLine) {
                            "you mean 'position_cutoff'?"),
         std::string::npos)
         << message;
-    EXPECT_NE(message.find(bad + ":3: error: Processing 'p': rate must be > 0 Hz"),
+    EXPECT_NE(message.find(bad + ":3: error: Processing 'p': rate must be in (0, 100000] Hz"),
               std::string::npos)
         << message;
 

@@ -38,13 +38,23 @@ private:
     std::vector<std::vector<double>> m_data;  // column-major
 };
 
+/// `x` as the tables write it: the shortest text that reads back to the same double (at most 17
+/// significant digits; "nan", "inf" and "-inf" for the non-finite).
+std::string formatNumber(double x);
+
+/// The table as CSV: a line of column names, then a line per row, each number as formatNumber
+/// writes it, so that reading the text back gives the same doubles bit for bit.
 std::string toCsv(const Table& table);
 std::string toSto(const Table& table);
 void writeCsv(const Table& table, const std::string& path);
 void writeSto(const Table& table, const std::string& path);
 
 /// Reads a CSV or .sto file (chosen by the `.sto`/`.mot` extension or an `endheader` line).
-/// Throws InputError with FILE:LINE for an unreadable file, a ragged row or a non-number.
+/// Throws InputError with FILE:LINE for an unreadable file, a ragged row or a non-number. The
+/// file must be a regular file within the read limits (InputFile.h: bytes, rows, line length,
+/// columns); a NUL byte or a UTF-16/32 byte-order mark is an error, a UTF-8 byte-order mark is
+/// skipped. Numbers: decimal or exponent notation, and nan/inf as written; a number that
+/// overflows (1e999) is an error.
 Table readTable(const std::string& path);
 /// Reads table text; `fileName` is used in messages and to choose the format.
 Table parseTable(const std::string& text, const std::string& fileName);

@@ -34,6 +34,14 @@ DeviceData readDeviceData(const SessionSettings& settings);
 /// Reads the session's EMG file; an empty EmgData when the session has none.
 EmgData readEmgData(const SessionSettings& settings);
 
+/// Largest EMG value accepted, in the file's unit (V, mV or uV: 1e6 uV is 1 V, beyond any
+/// surface EMG): larger values overflow the envelope's squares.
+constexpr double kMaxEmg = 1e6;
+
+/// InputError at the first value of `x` beyond `limit` in magnitude (column `column` of `r`,
+/// `unit` for the message).
+void checkMagnitude(const Recording& r, const std::vector<double>& x, const std::string& column,
+                    double limit, const std::string& unit);
 /// InputError at the first non-finite value of `x` (column `column` of `r`).
 void checkFinite(const Recording& r, const std::vector<double>& x, const std::string& column);
 /// InputError unless t strictly increases, has at least `minSamples` samples, and its mean rate

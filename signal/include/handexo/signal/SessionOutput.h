@@ -17,8 +17,13 @@ namespace handexo::signal {
 /// The figures of a processed session (Figs. 4-6; no EMG figure without EMG channels).
 std::vector<Figure> sessionFigures(const ProcessedSession& session);
 
-/// Writes everything to `dir` (created if needed). Figures that gnuplot cannot draw are left as
-/// scripts; their reasons are appended to `warnings`.
+/// Throws InputError, naming the session's files, when a number of cycles.csv, signals.csv or
+/// session_summary.json is not finite (inputs that passed their checks but still overflow the
+/// processing): nothing is written then.
+void checkProcessedSession(const ProcessedSession& session);
+
+/// Writes everything to `dir` (created if needed), after checkProcessedSession. Figures that
+/// gnuplot cannot draw are left as scripts; their reasons are appended to `warnings`.
 void writeProcessedSession(const ProcessedSession& session, const std::string& dir,
                            std::vector<std::string>& warnings);
 

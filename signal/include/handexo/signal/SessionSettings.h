@@ -88,6 +88,8 @@ ModelSpec defaultSessionSpec();
 /// Reads a session file (Session and Processing optional, nothing else allowed); a missing
 /// element is added with its defaults (named "session" or "processing").
 ModelSpec readSessionSpec(const std::string& path);
+/// The same from text; `fileName` is used in messages and to resolve the recordings.
+ModelSpec readSessionString(const std::string& xml, const std::string& fileName);
 /// The element `key` names, for --set edits: "session" or "processing" (whatever the element's
 /// own name), or the element's name. nullptr when none.
 ComponentSpec* findSessionElement(ModelSpec& spec, const std::string& key);

@@ -35,6 +35,10 @@ struct SweepCase {
 };
 
 struct SweepPlan {
+    /// Most cases a plan may have: each is a folder of files, and a grid's size grows as the
+    /// product of its axes'.
+    static constexpr int kMaxCases = 1000000;
+
     std::string name;
     std::string sourceFile;               ///< the sweep file
     std::vector<std::string> parameters;  ///< every parameter a case sets, first-seen order
@@ -57,6 +61,9 @@ SweepPlan planSweep(const SweepSpec& spec, const std::string& sourceFile);
 
 /// Reads a sweep file (exactly one `<Sweep>`) and expands it. Throws InputError.
 SweepPlan readSweepFile(const std::string& path, const Registry& registry);
+/// The same from text; `fileName` is used in messages and to resolve the study files.
+SweepPlan readSweepString(const std::string& xml, const Registry& registry,
+                          const std::string& fileName);
 
 /// "COMPONENT.ATTRIBUTE=VALUE" -> its parts; InputError naming `what` when malformed.
 SweepSetting parseSweepSetting(const std::string& text, const std::string& what);
