@@ -106,6 +106,7 @@ void addSweepCommand(CLI::App& app) {
         std::string sweep, out, shard;
         int jobs = 0;
         bool retry = false, sto = false, quiet = false;
+        double maxWallTime = -1;
     };
     auto o = std::make_shared<Options>();
     cmd->add_option("SWEEP", o->sweep, "sweep file (.xml)")->required();
@@ -116,9 +117,13 @@ void addSweepCommand(CLI::App& app) {
     cmd->add_flag("--retry-failed", o->retry, "rerun cases recorded as failed");
     cmd->add_flag("--sto", o->sto, "also write each case's timeseries.sto");
     cmd->add_flag("--quiet", o->quiet, "no progress bar");
+    cmd->add_option("--max-wall-time", o->maxWallTime,
+                    "wall-time limit of each case in seconds (status timeout)")
+        ->check(CLI::NonNegativeNumber);
     cmd->callback([o] {
         const Ranks ranks;
         SweepOptions options;
+        options.maxWallTime = o->maxWallTime;
         options.jobs = o->jobs;
         options.retryFailed = o->retry;
         options.writeSto = o->sto;
@@ -134,10 +139,13 @@ void addSweepCommand(CLI::App& app) {
         ProgressBar bar(ranks.size > 1 ? "sweep rank " + std::to_string(ranks.rank) : "sweep",
                         o->quiet);
         options.progress = [&](const SweepProgress& p) {
-            bar.update(p.total ? double(p.done) / p.total : 1.0,
-                       std::to_string(p.done) + "/" + std::to_string(p.total) + " cases, " +
-                           std::to_string(p.failed) + " failed" +
-                           (p.skipped ? ", " + std::to_string(p.skipped) + " already done" : ""));
+            bar.update(
+                p.total ? double(p.done) / p.total : 1.0,
+                std::to_string(p.done) + "/" + std::to_string(p.total) + " cases, " +
+                    std::to_string(p.failed) + " failed" +
+                    (p.stopped ? ", " + std::to_string(p.stopped) + " unstable/timeout" : "") +
+                    (p.unwritten ? ", " + std::to_string(p.unwritten) + " not written" : "") +
+                    (p.skipped ? ", " + std::to_string(p.skipped) + " already done" : ""));
         };
         const SweepReport report = study.run(o->out, options);
         ranks.barrier();
@@ -149,8 +157,9 @@ void addSweepCommand(CLI::App& app) {
         if (!o->quiet && ranks.rank == 0)
             std::cerr << "\nsweep '" << study.plan().name << "': " << report.progress.done << " of "
                       << report.progress.total << " cases complete (" << report.progress.failed
-                      << " failed, " << report.progress.skipped << " from before) in "
-                      << report.wallSeconds << " s; wrote " << o->out << "/summary.csv\n";
+                      << " failed, " << report.progress.stopped << " unstable or timed out, "
+                      << report.progress.skipped << " from before) in " << report.wallSeconds
+                      << " s; wrote " << o->out << "/summary.csv\n";
     });
 }
 

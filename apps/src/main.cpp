@@ -1,9 +1,13 @@
 // handexo: the command line. Thin: parses arguments and calls the libraries.
-// Exit codes: 0 success, 2 bad input (messages on stderr), 1 internal failure.
+// Exit codes: 0 success, 1 internal or environment failure (e.g. a write that failed, with the
+// system's reason), 2 bad input (messages on stderr), 3 a run stopped by its watchdog (unstable
+// or timeout; its files are written up to that time).
 
+#include <filesystem>
 #include <iostream>
 
 #include "Commands.h"
+#include "handexo/base/AtomicFile.h"
 #include "handexo/base/Diagnostics.h"
 
 int main(int argc, char** argv) {
@@ -27,6 +31,15 @@ int main(int argc, char** argv) {
     } catch (const handexo::InputError& e) {
         std::cerr << e.what() << '\n';
         return 2;
+    } catch (const handexo::cli::RunStopped& e) {
+        std::cerr << "handexo: " << e.what() << '\n';
+        return 3;
+    } catch (const handexo::IoError& e) {
+        std::cerr << "handexo: error: " << e.what() << '\n';
+        return 1;
+    } catch (const std::filesystem::filesystem_error& e) {
+        std::cerr << "handexo: error: " << e.what() << '\n';
+        return 1;
     } catch (const std::exception& e) {
         std::cerr << "handexo: internal error: " << e.what() << '\n';
         return 1;

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <thread>
 
@@ -14,6 +15,7 @@
 #include "handexo/core/Model.h"
 #include "handexo/studies/HybridStudy.h"
 #include "handexo/studies/RunFiles.h"
+#include "handexo/studies/StudySettings.h"
 #include "handexo/studies/SweepSummary.h"
 
 namespace handexo {
@@ -115,7 +117,7 @@ struct ParametricStudy::Impl {
     }
 
     // one case, start to finish, on worker `worker`'s models; throws on failure
-    StudyRun runCase(const SweepCase& c, int worker) const {
+    StudyRun runCase(const SweepCase& c, int worker, double maxWallTime) const {
         ModelSpec edited = studies.at(c.study);
         for (const auto& s : c.settings) {
             try {
@@ -124,6 +126,7 @@ struct ParametricStudy::Impl {
                 throw InputError("setting " + s.text() + ": " + e.what());
             }
         }
+        setMaxWallTime(edited, maxWallTime);  // the command line's limit wins
         const std::shared_ptr<const Model> model = modelFor(c, worker);
         SimTK::State state = model->initialState();
         std::set<std::string> applied;
@@ -168,12 +171,16 @@ SweepReport ParametricStudy::run(const std::string& dir, const SweepOptions& opt
     progress.total = int(report.cases.size());
     for (std::size_t i : report.cases) {
         const CaseOutcome o = readCaseOutcome(dir, m.plan.cases[i]);
-        const bool complete = o.status == CaseOutcome::Status::Done ||
-                              (o.status == CaseOutcome::Status::Failed && !options.retryFailed);
+        using S = CaseOutcome::Status;
+        // a failure or a timeout stands unless retried; an unstable run is a result
+        const bool complete =
+            o.status == S::Done || o.status == S::Unstable ||
+            ((o.status == S::Failed || o.status == S::Timeout) && !options.retryFailed);
         if (complete) {
             ++progress.done;
             ++progress.skipped;
-            if (o.status == CaseOutcome::Status::Failed) ++progress.failed;
+            if (o.status == S::Failed) ++progress.failed;
+            if (o.status == S::Unstable || o.status == S::Timeout) ++progress.stopped;
         } else {
             todo.push_back(i);
         }
@@ -184,31 +191,60 @@ SweepReport ParametricStudy::run(const std::string& dir, const SweepOptions& opt
     std::mutex progressMutex;
     std::atomic<std::size_t> next{0};
     double workSeconds = 0;  // summed over the cases run here
+    std::optional<IoError> firstIo;
     auto worker = [&](int id) {
         for (std::size_t k = next++; k < todo.size(); k = next++) {
             const SweepCase& c = m.plan.cases[todo[k]];
             const std::string folder = caseDir(dir, c);
             const auto caseStart = Clock::now();
-            // a folder that cannot be written stops the sweep (the exception leaves the worker)
-            fs::create_directories(folder);
-            fs::remove(folder + "/summary.json");
-            fs::remove(folder + "/failed.json");
-            writeFileAtomically(folder + "/case.json", caseRecord(c).dump(2) + "\n");
-            bool failed = false;
+            // the case's own failure is its result (failed.json); a file that cannot be written
+            // is the machine's (a full disk): the case is left to run again on the next run
+            bool failed = false, stopped = false;
+            std::optional<IoError> io;
             try {
-                writeRunFiles(m.runCase(c, id), folder, options.writeSto);
-            } catch (const std::exception& e) {
-                failed = true;
-                writeFileAtomically(folder + "/failed.json",
-                                    nlohmann::json{{"message", e.what()}}.dump(2) + "\n");
+                fs::create_directories(folder);
+                fs::remove(folder + "/summary.json");
+                fs::remove(folder + "/failed.json");
+                writeFileAtomically(folder + "/case.json", caseRecord(c).dump(2) + "\n");
+                std::optional<StudyRun> run;
+                try {
+                    run = m.runCase(c, id, options.maxWallTime);
+                } catch (const std::exception& e) {
+                    failed = true;
+                    writeFileAtomically(folder + "/failed.json",
+                                        nlohmann::json{{"message", e.what()}}.dump(2) + "\n");
+                }
+                if (run) {
+                    writeRunFiles(*run, folder, options.writeSto);
+                    stopped = run->summary.value("status", "ok") != "ok";
+                }
+            } catch (const IoError& e) {
+                io = e;
+            } catch (const fs::filesystem_error& e) {
+                io = IoError(e.path1().string(), e.code().value(), e.code().message());
+            }
+            if (io) {
+                failed = stopped = false;
+                try {  // the reason, where there is room for it
+                    writeFileAtomically(
+                        folder + "/failed.json",
+                        nlohmann::json{{"message", io->what()}, {"io", true}}.dump(2) + "\n");
+                } catch (const std::exception&) {
+                }
             }
             std::lock_guard<std::mutex> lock(progressMutex);
-            ++progress.done;
+            if (io) {
+                ++progress.unwritten;
+                if (!firstIo) firstIo = io;
+            } else {
+                ++progress.done;
+            }
             if (failed) ++progress.failed;
+            if (stopped) ++progress.stopped;
             workSeconds += std::chrono::duration<double>(Clock::now() - caseStart).count();
             progress.elapsedSeconds = std::chrono::duration<double>(Clock::now() - start).count();
-            const int ranHere = progress.done - progress.skipped;
-            const int left = progress.total - progress.done;
+            const int ranHere = progress.done + progress.unwritten - progress.skipped;
+            const int left = progress.total - progress.done - progress.unwritten;
             const int workers = std::max(1, std::min(left, jobs));
             progress.remainingSeconds = workSeconds / ranHere * left / workers;
             if (options.progress) options.progress(progress);
@@ -237,6 +273,10 @@ SweepReport ParametricStudy::run(const std::string& dir, const SweepOptions& opt
     writeSweepSummary(m.plan, report.cases, {dir}, dir + "/summary.csv");
     report.progress = progress;
     report.wallSeconds = std::chrono::duration<double>(Clock::now() - start).count();
+    if (firstIo)
+        throw IoError(firstIo->path(), firstIo->error(),
+                      std::to_string(progress.unwritten) +
+                          " case(s) could not be written and run again on the next run");
     return report;
 }
 

@@ -1,5 +1,6 @@
 #include "handexo/studies/SweepSummary.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -9,6 +10,7 @@
 
 #include "handexo/base/AtomicFile.h"
 #include "handexo/base/Diagnostics.h"
+#include "handexo/base/Table.h"
 
 namespace handexo {
 
@@ -25,9 +27,7 @@ std::optional<nlohmann::json> readJson(const std::string& path) {
 }
 
 std::string number(double v) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.15g", v);
-    return buffer;
+    return formatNumber(v);
 }
 
 }  // namespace
@@ -49,6 +49,10 @@ std::string toString(CaseOutcome::Status s) {
             return "done";
         case CaseOutcome::Status::Failed:
             return "failed";
+        case CaseOutcome::Status::Unstable:
+            return "unstable";
+        case CaseOutcome::Status::Timeout:
+            return "timeout";
         case CaseOutcome::Status::Missing:
             return "missing";
     }
@@ -63,10 +67,15 @@ CaseOutcome readCaseOutcome(const std::string& dir, const SweepCase& c) {
         (*recorded)["id"] != c.id)
         return outcome;  // absent, or a different case under this id: rerun
     if (const auto summary = readJson(folder + "/summary.json")) {
-        outcome.status = CaseOutcome::Status::Done;
+        const std::string status = summary->value("status", "ok");
+        outcome.status = status == "unstable"  ? CaseOutcome::Status::Unstable
+                         : status == "timeout" ? CaseOutcome::Status::Timeout
+                                               : CaseOutcome::Status::Done;
+        outcome.message = summary->value("message", "");
         outcome.summary = *summary;
     } else if (const auto failed = readJson(folder + "/failed.json")) {
-        outcome.status = CaseOutcome::Status::Failed;
+        // an environment failure (a full disk) is no result: the case runs again
+        if (!failed->value("io", false)) outcome.status = CaseOutcome::Status::Failed;
         outcome.message = failed->value("message", "");
     }
     return outcome;
@@ -93,7 +102,12 @@ void flattenSummary(const nlohmann::json& j, const std::string& prefix,
             out.emplace_back(key, v.get<bool>() ? "true" : "false");
         else if (v.is_string())
             out.emplace_back(key, v.get<std::string>());
-        else
+        else if (v.is_array() &&
+                 std::all_of(v.begin(), v.end(), [](const auto& e) { return e.is_string(); })) {
+            std::string joined;
+            for (const auto& e : v) joined += (joined.empty() ? "" : "; ") + e.get<std::string>();
+            out.emplace_back(key, joined);
+        } else
             out.emplace_back(key, v.dump());
     }
 }
@@ -106,6 +120,13 @@ std::string summaryCsv(const std::vector<std::string>& leading,
     for (const auto& summary : summaries) {
         std::vector<std::pair<std::string, std::string>> flat;
         flattenSummary(summary, "", flat);
+        // the leading columns hold a case's status and message
+        flat.erase(std::remove_if(flat.begin(), flat.end(),
+                                  [&](const auto& kv) {
+                                      return std::find(leading.begin(), leading.end(), kv.first) !=
+                                             leading.end();
+                                  }),
+                   flat.end());
         for (const auto& kv : flat) keys.insert(kv.first);
         values.emplace_back(flat.begin(), flat.end());
     }
@@ -139,7 +160,9 @@ int writeSweepSummary(const SweepPlan& plan, const std::vector<std::size_t>& cas
             outcome = readCaseOutcome(dir, c);
             if (outcome.status != CaseOutcome::Status::Missing) break;
         }
-        if (outcome.status != CaseOutcome::Status::Done) ++incomplete;
+        if (outcome.status == CaseOutcome::Status::Missing ||
+            outcome.status == CaseOutcome::Status::Failed)
+            ++incomplete;
         std::vector<std::string> row = {c.id, toString(outcome.status), outcome.message,
                                         std::filesystem::path(c.study).filename().string()};
         for (const auto& p : plan.parameters) {

@@ -34,10 +34,13 @@ inline std::string readText(const std::filesystem::path& p) {
     return s.str();
 }
 
-/// Runs `handexo ARGS` with stdout and stderr captured in files of `dir`.
-inline CommandResult runHandexo(const std::string& args, const std::filesystem::path& dir) {
+/// Runs `handexo ARGS` in `dir` (so relative paths land there) with stdout and stderr captured
+/// in files of `dir`; `prefix` goes before the command (e.g. "timeout 30 ").
+inline CommandResult runHandexo(const std::string& args, const std::filesystem::path& dir,
+                                const std::string& prefix = "") {
     const std::string out = (dir / "stdout").string(), err = (dir / "stderr").string();
-    const std::string command = std::string(HANDEXO_EXE) + " " + args + " >" + out + " 2>" + err;
+    const std::string command = "cd '" + dir.string() + "' && " + prefix +
+                                std::string(HANDEXO_EXE) + " " + args + " >" + out + " 2>" + err;
     CommandResult r;
     const int status = std::system(command.c_str());
     r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

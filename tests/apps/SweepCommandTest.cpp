@@ -151,3 +151,57 @@ TEST(SweepCommand, ACaseIsWhatHandexoRunGivesWithItsSettings) {
     };
     EXPECT_EQ(summary(sweepCase), summary(dir / "r"));
 }
+
+namespace {
+// a tmpfs of `size` at `dir` (root only); "" when mounted, else why not
+std::string mountTmpfs(const fs::path& dir, const std::string& size) {
+    fs::create_directories(dir);
+    const std::string command = "mount -t tmpfs -o size=" + size + " tmpfs '" + dir.string() +
+                                "' 2>" + (dir.parent_path() / "mount.err").string();
+    if (std::system(command.c_str()) == 0) return "";
+    const std::string why = readText(dir.parent_path() / "mount.err");
+    return why.empty() ? "mount failed" : why;
+}
+}  // namespace
+
+TEST(SweepCommand, AFullDiskIsRetriedOnTheNextRunNotRecordedAsAFailure) {
+    const fs::path dir = testScratch("handexo_sweep_full");
+    const fs::path disk = dir / "disk";
+    const std::string why = mountTmpfs(disk, "600k");
+    if (!why.empty()) GTEST_SKIP() << "cannot mount a small tmpfs here (" << why << ")";
+    struct Unmount {
+        fs::path at;
+        ~Unmount() { std::system(("umount '" + at.string() + "'").c_str()); }
+    } unmount{disk};
+    // eight cases of ~130 KB each do not fit in 600 KB
+    const fs::path sweep = writeSweep(dir, 0.1);
+    const fs::path out = disk / "out";
+    const CommandResult full =
+        runHandexo("sweep " + sweep.string() + " --out " + out.string() + " --jobs 2 --quiet", dir);
+    EXPECT_EQ(full.code, 1) << full.err;
+    EXPECT_NE(full.err.find("No space left on device"), std::string::npos) << full.err;
+    EXPECT_NE(full.err.find("cannot write '" + out.string()), std::string::npos) << full.err;
+    EXPECT_EQ(full.err.find("internal error"), std::string::npos) << full.err;
+    const int written = countFiles(out / "cases", "summary.json");
+    EXPECT_LT(written, 8);
+    // no case records the full disk as its own failure
+    for (const auto& c : fs::directory_iterator(out / "cases")) {
+        if (!fs::exists(c.path() / "failed.json")) continue;
+        const auto failed = nlohmann::json::parse(readText(c.path() / "failed.json"));
+        EXPECT_TRUE(failed.value("io", false)) << c.path();
+    }
+    // space freed: the next run runs the rest, repeats nothing and succeeds
+    ASSERT_EQ(std::system(("mount -o remount,size=64m '" + disk.string() + "'").c_str()), 0);
+    const CommandResult again =
+        runHandexo("sweep " + sweep.string() + " --out " + out.string() + " --jobs 2", dir);
+    ASSERT_EQ(again.code, 0) << again.err;
+    EXPECT_NE(again.err.find(std::to_string(written) + " from before"), std::string::npos)
+        << again.err;
+    EXPECT_EQ(countFiles(out / "cases", "summary.json"), 8);
+    const std::string csv = readText(out / "summary.csv");
+    int done = 0;
+    for (std::size_t at = csv.find(",done,"); at != std::string::npos;
+         at = csv.find(",done,", at + 1))
+        ++done;
+    EXPECT_EQ(done, 8) << csv;
+}

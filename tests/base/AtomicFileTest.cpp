@@ -1,5 +1,9 @@
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
+#include <cerrno>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -50,6 +54,43 @@ TEST(AtomicFile, CommitReplacesTheTarget) {
     EXPECT_EQ(contents(target), "new");
 }
 
-TEST(AtomicFile, UnwritableDirectoryThrows) {
-    EXPECT_THROW(AtomicFile("/nonexistent/dir/file"), std::runtime_error);
+TEST(AtomicFile, UnwritableDirectoryThrowsNamingTheFileAndTheReason) {
+    try {
+        AtomicFile("/nonexistent/dir/file");
+        FAIL() << "no IoError";
+    } catch (const IoError& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  "cannot write '/nonexistent/dir/file' (its temporary file "
+                  "'/nonexistent/dir/file.tmp." +
+                      std::to_string(::getpid()) + "'): No such file or directory");
+        EXPECT_EQ(e.error(), ENOENT);
+    }
+}
+
+TEST(AtomicFile, AWriteThatFailsSaysWhyAndLeavesNothingBehind) {
+    // the process may write files of at most 1000 bytes: a larger write fails with EFBIG, as a
+    // full disk fails with ENOSPC (SIGXFSZ ignored so that the write returns the error)
+    const fs::path dir = freshDir();
+    const fs::path target = dir / "timeseries.csv";
+    writeFileAtomically(target, "old");
+    struct rlimit saved {};
+    getrlimit(RLIMIT_FSIZE, &saved);
+    const auto oldHandler = std::signal(SIGXFSZ, SIG_IGN);
+    struct rlimit small = saved;
+    small.rlim_cur = 1000;
+    setrlimit(RLIMIT_FSIZE, &small);
+    std::string message;
+    int error = 0;
+    try {
+        writeFileAtomically(target, std::string(200000, 'x'));
+    } catch (const IoError& e) {
+        message = e.what();
+        error = e.error();
+    }
+    setrlimit(RLIMIT_FSIZE, &saved);
+    std::signal(SIGXFSZ, oldHandler);
+    EXPECT_EQ(error, EFBIG);
+    EXPECT_EQ(message, "cannot write '" + target.string() + "': File too large");
+    EXPECT_EQ(contents(target), "old");
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
 }

@@ -12,9 +12,13 @@
 /// threads integrating on one System (measured: both runs stall), the explicit integrators do.
 ///
 /// \par Failures
-/// A case that throws (a bad value, an integrator that fails, a solver error) is recorded in its
-/// folder's failed.json with the message, and the sweep goes on. A rerun skips every complete
-/// case (done or failed; `retryFailed` reruns the failed) and repeats nothing else.
+/// A case that throws (a bad value, a solver error) is recorded in its folder's failed.json with
+/// the message, and the sweep goes on; a run that its watchdog stops is recorded with its status
+/// (unstable or timeout) in its summary.json. A rerun skips every complete case (done, unstable,
+/// failed, timeout; `retryFailed` reruns the failed and the timed out) and repeats nothing else.
+/// A case whose files cannot be written (a full disk, a folder gone: IoError) is no result: it
+/// is left incomplete (failed.json says why, with "io": true, when there is room), the sweep goes
+/// on, and run() throws IoError at the end, after the summary, so the next run retries it.
 
 #include <functional>
 #include <memory>
@@ -28,10 +32,12 @@ namespace handexo {
 class Registry;
 
 struct SweepProgress {
-    int total = 0;    ///< cases this run is responsible for
-    int done = 0;     ///< finished this run or before (skipped)
-    int failed = 0;   ///< of done
-    int skipped = 0;  ///< of done: complete before this run
+    int total = 0;      ///< cases this run is responsible for
+    int done = 0;       ///< finished this run or before (skipped)
+    int failed = 0;     ///< of done
+    int stopped = 0;    ///< of done: stopped by the watchdog (unstable or timeout)
+    int skipped = 0;    ///< of done: complete before this run
+    int unwritten = 0;  ///< not done: their files could not be written (run again next time)
     double elapsedSeconds = 0;
     double remainingSeconds = 0;  ///< estimate from this run's cases so far (< 0: unknown)
 };
@@ -41,6 +47,8 @@ struct SweepOptions {
     int shard = 1, shards = 1;  ///< run shard K of N of the plan (SweepPlan::shard)
     bool retryFailed = false;   ///< rerun cases recorded as failed
     bool writeSto = false;      ///< also each case's timeseries.sto
+    /// s: each case's wall-time limit (its Study's max_wall_time); < 0 keeps the study's
+    double maxWallTime = -1;
     /// called after each case, from the finishing worker (serialized)
     std::function<void(const SweepProgress&)> progress;
 };

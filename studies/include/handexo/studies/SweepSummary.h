@@ -25,21 +25,27 @@ nlohmann::json caseRecord(const SweepCase& c);
 
 /// What a case folder holds.
 struct CaseOutcome {
-    enum class Status { Missing, Done, Failed };
+    /// Done, Unstable and Timeout have a summary.json (its `status`: ok, unstable, timeout);
+    /// Failed a failed.json. A case whose files could not be written (failed.json with
+    /// `"io": true`) is Missing, with the reason in `message`: it runs again on the next run.
+    enum class Status { Missing, Done, Failed, Unstable, Timeout };
     Status status = Status::Missing;
-    std::string message;     ///< Failed: why
-    nlohmann::json summary;  ///< Done: its summary.json
+    std::string message;     ///< Failed, Unstable, Timeout, an I/O failure: why
+    nlohmann::json summary;  ///< Done, Unstable, Timeout: its summary.json
 };
-/// The outcome of case `c` in sweep folder `dir` (Missing when absent, incomplete or stale).
+/// The outcome of case `c` in sweep folder `dir` (Missing when absent, incomplete, stale or not
+/// written for an I/O reason).
 CaseOutcome readCaseOutcome(const std::string& dir, const SweepCase& c);
 std::string toString(CaseOutcome::Status s);
 
 /// Writes `path` (CSV, atomically): one row per case of `cases` (indices into plan.cases, in
 /// that order), each from the first of `dirs` that holds it complete. Columns: `case`,
-/// `status` (done | failed | missing), `message`, `study` (file name), one per plan parameter
-/// (the case's value), then every key of the cases' summary.json, nested keys joined by '.', in
-/// sorted order. Numbers as %.15g. The same case files give the same bytes, whichever folders
-/// (shards) they sit in. Returns the number of rows that are not done.
+/// `status` (done | failed | unstable | timeout | missing), `message`, `study` (file name), one
+/// per plan parameter (the case's value), then every key of the cases' summary.json but
+/// `status` and `message`, nested keys joined by '.', in sorted order (a list of texts joined by
+/// "; "). Numbers as tables write them (formatNumber: the shortest text that reads back
+/// bit-identical). The same case files give the same bytes, whichever folders (shards) they sit in.
+/// Returns the number of rows that are not done.
 int writeSweepSummary(const SweepPlan& plan, const std::vector<std::size_t>& cases,
                       const std::vector<std::string>& dirs, const std::string& path);
 
