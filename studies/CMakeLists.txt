@@ -10,9 +10,11 @@ handexo_add_library(NAME studies SIMBODY_PCH
         src/ParametricStudy.cpp
         src/PrescribedCoordinate.cpp
         src/RunFiles.cpp
+        src/RunWatchdog.cpp
         src/StudyIntegrator.cpp
         src/StudySettings.cpp
         src/StudySummary.cpp
+        src/StudyWatch.cpp
         src/StudyTypes.cpp
         src/Sweep.cpp
         src/SweepPlan.cpp

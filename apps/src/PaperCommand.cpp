@@ -34,10 +34,11 @@ SweepPlan planWith(const std::string& file, const std::vector<std::string>& sett
 }
 
 SweepReport runWithBar(const SweepPlan& plan, const std::string& dir, int jobs, bool quiet,
-                       const std::string& label) {
+                       const std::string& label, double maxWallTime) {
     const ParametricStudy study(plan, registry());
     SweepOptions options;
     options.jobs = jobs;
+    options.maxWallTime = maxWallTime;
     ProgressBar bar(label, quiet);
     options.progress = [&](const SweepProgress& p) {
         bar.update(p.total ? double(p.done) / p.total : 1.0,
@@ -65,7 +66,7 @@ void runStabilityMaps(const Options& o) {
                                                           {"stability_map_50hz", "50 Hz"}}) {
         const SweepPlan plan = planWith(modelsDir() + "/studies/" + file + ".xml", o.settings);
         const auto t0 = std::chrono::steady_clock::now();
-        runWithBar(plan, out + "/" + plan.name, o.jobs, o.quiet, title);
+        runWithBar(plan, out + "/" + plan.name, o.jobs, o.quiet, title, o.maxWallTime);
         const double seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         const StabilityMap map = readStabilityMap(plan, out + "/" + plan.name);
@@ -93,6 +94,7 @@ void addPaperCommand(CLI::App& app) {
         std::vector<std::string> settings;
         int jobs = 0;
         bool quiet = false, stabilityMap = false;
+        double maxWallTime = -1;
     };
     auto o = std::make_shared<Options>();
     cmd->add_option("--out", o->out,
@@ -104,6 +106,9 @@ void addPaperCommand(CLI::App& app) {
     cmd->add_option("--sweep", o->sweep,
                     "the paper sweep file (default: models/studies/paper.xml)");
     cmd->add_flag("--quiet", o->quiet, "no progress bar");
+    cmd->add_option("--max-wall-time", o->maxWallTime,
+                    "wall-time limit of each case in seconds (status timeout)")
+        ->check(CLI::NonNegativeNumber);
     cmd->add_flag("--stability-map", o->stabilityMap,
                   "instead: kp x m maps of peak force and oscillation, continuous and at 155 and "
                   "50 Hz (models/studies/stability_map*.xml), into DIR/stability");
@@ -112,7 +117,8 @@ void addPaperCommand(CLI::App& app) {
         const auto start = std::chrono::steady_clock::now();
         const std::string file = o->sweep.empty() ? modelsDir() + "/studies/paper.xml" : o->sweep;
         const SweepPlan plan = planWith(file, o->settings);
-        const SweepReport report = runWithBar(plan, o->out, o->jobs, o->quiet, "paper");
+        const SweepReport report =
+            runWithBar(plan, o->out, o->jobs, o->quiet, "paper", o->maxWallTime);
         if (report.progress.failed > 0)
             throw InputError(std::to_string(report.progress.failed) +
                              " paper case(s) failed; see " + o->out + "/summary.csv");

@@ -9,6 +9,7 @@
 #include "handexo/core/Model.h"
 #include "handexo/studies/HybridStudy.h"
 #include "handexo/studies/RunFiles.h"
+#include "handexo/studies/StudySettings.h"
 #include "handexo/studies/SweepPlan.h"
 
 namespace handexo::cli {
@@ -31,6 +32,7 @@ void addRunCommand(CLI::App& app) {
         std::string study, out;
         std::vector<std::string> settings;
         bool quiet = false;
+        double maxWallTime = -1;
     };
     auto o = std::make_shared<Options>();
     cmd->add_option("STUDY", o->study, "study file (.xml)")->required();
@@ -38,16 +40,25 @@ void addRunCommand(CLI::App& app) {
         ->required();
     cmd->add_option("--set", o->settings, "change an attribute: COMPONENT.ATTRIBUTE=VALUE");
     cmd->add_flag("--quiet", o->quiet, "no progress bar");
+    cmd->add_option("--max-wall-time", o->maxWallTime,
+                    "stop the run (status timeout, exit code 3) after this many seconds")
+        ->check(CLI::NonNegativeNumber);
     cmd->callback([o] {
         ModelSpec spec = readModelFile(o->study, registry());
         applySettings(spec, o->settings);
+        setMaxWallTime(spec, o->maxWallTime);
         Model model(std::move(spec), registry());
         HybridStudy study(model);
         ProgressBar bar("run", o->quiet);
         const StudyRun run = study.run(model.initialState(), [&](double f) { bar.update(f); });
         writeRunFiles(run, o->out);
+        for (const auto& w : run.summary.value("warnings", nlohmann::json::array()))
+            std::cerr << "handexo: warning: " << w.get<std::string>() << '\n';
         if (!o->quiet)
             std::cerr << "wrote " << o->out << "/timeseries.csv, timeseries.sto, summary.json\n";
+        if (run.summary.value("status", "ok") != "ok")
+            throw RunStopped(run.summary.value("message", "") + " (the files hold the run up to " +
+                             "then)");
     });
 }
 

@@ -42,6 +42,11 @@ StabilityMap readStabilityMap(const SweepPlan& plan, const std::string& dir) {
         if (o.status == CaseOutcome::Status::Failed) {
             cell.failed = cell.oscillating = true;
             cell.peakForce = cell.peakClosingForce = cell.oscillationIndex = NAN;
+        } else if (o.status == CaseOutcome::Status::Unstable ||
+                   o.status == CaseOutcome::Status::Timeout) {
+            // stopped by its watchdog: not calm, and its peaks cover only part of the run
+            cell.unstable = cell.oscillating = true;
+            cell.peakForce = cell.peakClosingForce = cell.oscillationIndex = NAN;
         } else {
             cell.peakForce = o.summary.value("peak_ring_force_z", NAN * 1.0);
             cell.peakClosingForce = o.summary.value("peak_ring_force_z_closing", NAN * 1.0);
@@ -82,12 +87,12 @@ StabilityMap readStabilityMap(const SweepPlan& plan, const std::string& dir) {
 void writeStabilityMap(const StabilityMap& map, const std::string& dir) {
     std::ostringstream cells, boundary;
     cells << "kp,m,log10_kp,log10_m,peak_ring_force_z,peak_ring_force_z_closing,oscillation_index,"
-             "oscillating,failed\n";
+             "oscillating,failed,unstable\n";
     for (const auto& c : map.cells)
         cells << num(c.kp) << ',' << num(c.m) << ',' << num(std::log10(c.kp)) << ','
               << num(std::log10(c.m)) << ',' << num(c.peakForce) << ',' << num(c.peakClosingForce)
               << ',' << num(c.oscillationIndex) << ',' << (c.oscillating ? 1 : 0) << ','
-              << (c.failed ? 1 : 0) << '\n';
+              << (c.failed ? 1 : 0) << ',' << (c.unstable ? 1 : 0) << '\n';
     boundary << "kp,log10_kp,smallest_calm_m,log10_smallest_calm_m,best_m,best_peak_ring_force_z,"
                 "best_at_boundary\n";
     for (const auto& b : map.boundary)
@@ -103,7 +108,8 @@ std::string stabilityMarkdown(const StabilityMap& map) {
     int oscillating = 0, atBoundary = 0, withCalm = 0;
     for (const auto& c : map.cells) oscillating += c.oscillating;
     out << "## " << map.name << "\n\n"
-        << map.cells.size() << " runs, " << oscillating << " oscillating (or failed).\n\n"
+        << map.cells.size() << " runs, " << oscillating
+        << " oscillating (or failed, or unstable).\n\n"
         << "| kp | smallest calm m (kg) | calm m of least peak force (kg) | its peak force (N) | "
            "at the boundary |\n|---|---|---|---|---|\n";
     for (const auto& b : map.boundary) {

@@ -7,6 +7,7 @@
 
 #include "StudyIntegrator.h"
 #include "StudySummary.h"
+#include "StudyWatch.h"
 #include "handexo/base/ModelSpec.h"
 #include "handexo/controllers/Controller.h"
 #include "handexo/core/Model.h"
@@ -94,7 +95,13 @@ HybridStudy::HybridStudy(const Model& model, const ModelSpec& settings)
                                     "' or no LoadSharing '" + sharing + "'");
     p.settings = *studySpec;
     p.sharing = *sharingSpec;
+    // the settings may be a sweep's edit of the model's: checked as the model's were
+    Diagnostics checks;
+    StudySettings(*studySpec).validate(checks);
+    LoadSharingSettings(*sharingSpec).validate(checks);
+    checks.throwIfErrors();
     p.controller = &single<Controller>(model, "controller");
+    checkControllerSamples(*p.settings, *p.controller);
     p.motor = model.findComponentAs<Motor>(p.controller->fields().motor);
     p.cell = model.findComponentAs<LoadCell>(p.controller->fields().load_cell);
     p.muscles = model.componentsOf<HillMuscle>();
@@ -192,12 +199,15 @@ StudyRun HybridStudy::run(const SimTK::State& initial,
     columns.push_back("load_sharing_iterations");
     Table table(columns);
     const StudySettingsSpec& settings = *p.settings;
-    const int frames = int(std::floor(settings.duration / settings.report_interval + 1e-9)) + 1;
+    const int frames = int(StudySettings::frameCount(settings));  // at most max_frames
     table.reserve(frames);
 
     std::unique_ptr<SimTK::Integrator> integrator = makeStudyIntegrator(model.system(), settings);
     // the time stepper handles the events (a sampled controller's loop) between frames
     SimTK::TimeStepper stepper(model.system(), *integrator);
+    // control comes back to the watchdog at every event and internal step limit
+    stepper.setReportAllSignificantStates(true);
+    RunWatchdog watchdog(watchdogLimits(settings));
     SimTK::State start = initial;
     model.system().prescribe(start);
     stepper.initialize(start);
@@ -221,7 +231,7 @@ StudyRun HybridStudy::run(const SimTK::State& initial,
     for (int frame = 0; frame < frames; ++frame) {
         const double t = frameTime(frame, settings.report_interval);
         Clock::time_point clock = Clock::now();
-        if (frame > 0) stepper.stepTo(t);
+        if (frame > 0 && !advanceWatched(stepper, *integrator, t, watchdog)) break;
         integrationTime += lap(clock);
         const SimTK::State& s = integrator->getState();
         if (std::abs(s.getTime() - t) > 1e-9 * std::max(1.0, t))
@@ -286,6 +296,7 @@ StudyRun HybridStudy::run(const SimTK::State& initial,
         row[c++] = statusCode(result.status);
         row[c++] = result.iterations;
         table.appendRow(row);
+        if (!watchFrame(watchdog, built, s, d, f)) break;
 
         // the muscles that pull on free bodies ramp to their solved force over the next interval:
         // continuous in time, so the integrator goes on without a restart (the frame's state is
@@ -317,6 +328,7 @@ StudyRun HybridStudy::run(const SimTK::State& initial,
     inputs.wallTime =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
     run.summary = summarizeRun(run.table, inputs);
+    addVerdict(watchdog, run.table, run.summary);
     run.summary["timing"] = {{"integration_s", integrationTime},
                              {"inverse_dynamics_s", inverseTime},
                              {"muscles_and_load_sharing_s", sharingTime},

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "RunWatchdog.h"
+
 namespace handexo {
 
 std::unique_ptr<SimTK::Integrator> makeStudyIntegrator(const SimTK::MultibodySystem& system,
@@ -29,6 +31,9 @@ std::unique_ptr<SimTK::Integrator> makeStudyIntegrator(const SimTK::MultibodySys
     // interpolated one: the study changes the state's muscle tensions there (HybridStudy). No
     // final time is set: CPodes, with one and without interpolation, stops a frame short of it.
     integrator->setReturnEveryInternalStep(false);
+    // control returns to the run's watchdog at least every collapse window of steps (500:
+    // CPodes' own default, so its steps do not change)
+    integrator->setInternalStepLimit(WatchdogLimits().collapseWindow);
     integrator->setAllowInterpolation(false);
     return integrator;
 }

@@ -100,3 +100,31 @@ TEST(StabilityMap, AMissingCaseIsAnError) {
     fs::remove_all(caseDir(g.dir, g.plan.cases[2]));
     EXPECT_THROW(readStabilityMap(g.plan, g.dir), InputError);
 }
+
+TEST(StabilityMap, AnUnstableRunIsNotCalm) {
+    // kp 1's largest mass stopped by its watchdog: no mass of kp 1 is calm any more, since calm
+    // means every larger mass is calm too
+    Grid g;
+    const SweepCase& heavy = g.plan.cases[3];
+    ASSERT_EQ(heavy.id, "kp1_m1");
+    writeFileAtomically(caseDir(g.dir, heavy) + "/summary.json",
+                        nlohmann::json{{"status", "unstable"},
+                                       {"message", "unstable at t = 0.2 s: ..."},
+                                       {"peak_ring_force_z", 0.1},
+                                       {"oscillating", false}}
+                            .dump());
+    EXPECT_EQ(readCaseOutcome(g.dir, heavy).status, CaseOutcome::Status::Unstable);
+    const StabilityMap map = readStabilityMap(g.plan, g.dir);
+    EXPECT_TRUE(map.cells[3].unstable);
+    EXPECT_TRUE(map.cells[3].oscillating);
+    EXPECT_TRUE(std::isnan(map.cells[3].peakForce));  // a peak of part of a run is no peak
+    EXPECT_TRUE(std::isnan(map.boundary[0].smallestCalmMass));
+    EXPECT_NE(map.best, 3);
+    writeStabilityMap(map, g.dir);
+    std::ifstream cells(g.dir + "/grid_map.csv");
+    std::string header, line;
+    std::getline(cells, header);
+    EXPECT_EQ(header.substr(header.rfind(',') + 1), "unstable");
+    for (int i = 0; i < 4; ++i) std::getline(cells, line);
+    EXPECT_EQ(line.substr(line.size() - 5), "1,0,1") << line;
+}

@@ -19,7 +19,8 @@ struct StabilityCell {
     double peakClosingForce = 0;  ///< peak_ring_force_z_closing, N
     double oscillationIndex = 0;
     bool oscillating = false;
-    bool failed = false;  ///< the run failed (diverged): counted as oscillating
+    bool failed = false;    ///< the run failed: counted as oscillating
+    bool unstable = false;  ///< its watchdog stopped it (unstable or timeout): not calm either
 };
 
 /// For one kp: the masses of its column, from small to large.
@@ -45,7 +46,7 @@ struct StabilityMap {
 /// Throws InputError when a case is missing or the plan lacks those axes.
 StabilityMap readStabilityMap(const SweepPlan& plan, const std::string& dir);
 
-/// `dir`/NAME_map.csv (kp, m, the forces, the index, oscillating, failed) and
+/// `dir`/NAME_map.csv (kp, m, the forces, the index, oscillating, failed, unstable) and
 /// `dir`/NAME_boundary.csv (kp, smallest calm m, best m, best force, best at boundary).
 void writeStabilityMap(const StabilityMap& map, const std::string& dir);
 
