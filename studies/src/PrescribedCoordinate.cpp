@@ -79,6 +79,16 @@ void PrescribedCoordinate::validate(Diagnostics& diagnostics) const {
 
 void PrescribedCoordinate::connect(ConnectContext& context) {
     const auto& s = spec();
+    // one motion per coordinate (Simbody takes one Motion per mobilized body)
+    for (const Component* c : context.components()) {
+        if (c == this) break;
+        const auto* other = dynamic_cast<const PrescribedCoordinate*>(c);
+        if (other && other->spec().coordinate == s.coordinate)
+            error(context.diagnostics(), "coordinate '" + s.coordinate +
+                                             "' is already prescribed by PrescribedCoordinate '" +
+                                             other->name() + "' at " + other->location().file +
+                                             ":" + std::to_string(other->location().line));
+    }
     const Component* joint = context.findJointOfCoordinate(s.coordinate);
     m_joint = joint ? joint->name() : "";
     if (m_joint.empty()) {

@@ -37,7 +37,7 @@ struct SweepCase {
 struct SweepPlan {
     /// Most cases a plan may have: each is a folder of files, and a grid's size grows as the
     /// product of its axes'.
-    static constexpr int kMaxCases = 1000000;
+    static constexpr int kMaxCases = 100000;
 
     std::string name;
     std::string sourceFile;               ///< the sweep file
