@@ -14,9 +14,13 @@ option(HANDEXO_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(HANDEXO_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(HANDEXO_WITH_MPI "handexo sweep under mpirun (Debian libopenmpi-dev)" OFF)
 option(HANDEXO_USE_PCH "Precompile Simbody.h (cuts a clean build on 2 cores)" ON)
+option(HANDEXO_SANITIZE "AddressSanitizer and UndefinedBehaviorSanitizer (with float-cast-overflow)"
+    OFF)
+option(HANDEXO_BUILD_FUZZERS "libFuzzer targets in tests/fuzz (clang; scripts/fuzz)" OFF)
 
 include(GNUInstallDirs)
 include(cmake/Handexo.cmake)
+handexo_add_sanitizer_options()
 
 # dependencies: Debian packages only
 find_package(Simbody REQUIRED)
@@ -44,6 +48,9 @@ if(HANDEXO_BUILD_TESTS)
     enable_testing()
     find_package(GTest REQUIRED)
     add_subdirectory(tests)
+elseif(HANDEXO_BUILD_FUZZERS)
+    enable_testing()
+    add_subdirectory(tests/fuzz)
 endif()
 if(HANDEXO_BUILD_BENCH AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
     find_package(benchmark REQUIRED)

@@ -10,6 +10,24 @@ set(HANDEXO_WARNINGS -Wall -Wextra -Wno-unused-parameter)
 # assertions stay off in optimised builds through EIGEN_NO_DEBUG.
 set(HANDEXO_SIMBODY_ABI_OPTIONS -UNDEBUG)
 
+# HANDEXO_SANITIZE: every target with AddressSanitizer and UndefinedBehaviorSanitizer, plus
+# float-cast-overflow (which -fsanitize=undefined leaves out; a frame count beyond int needs it).
+# HANDEXO_BUILD_FUZZERS: every target with libFuzzer's coverage (clang only); the fuzzers link
+# libFuzzer's main themselves (tests/fuzz).
+macro(handexo_add_sanitizer_options)
+    if(HANDEXO_SANITIZE OR HANDEXO_BUILD_FUZZERS)
+        add_compile_options(-fsanitize=address,undefined,float-cast-overflow
+            -fno-omit-frame-pointer -g1)
+        add_link_options(-fsanitize=address,undefined,float-cast-overflow)
+    endif()
+    if(HANDEXO_BUILD_FUZZERS)
+        if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+            message(FATAL_ERROR "HANDEXO_BUILD_FUZZERS needs clang (-DCMAKE_CXX_COMPILER=clang++)")
+        endif()
+        add_compile_options(-fsanitize=fuzzer-no-link)
+    endif()
+endmacro()
+
 # One precompiled Simbody.h shared by every target that includes Simbody (a translation unit that
 # parses Simbody.h from scratch costs 10-15 s and 600 MB here).
 function(handexo_add_simbody_pch)

@@ -19,6 +19,7 @@ function(handexo_add_test_suite library)
     target_compile_definitions(${target} PRIVATE
         HANDEXO_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
         HANDEXO_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+        HANDEXO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
         HANDEXO_EXE="$<TARGET_FILE:handexo>")
     if(ARG_SIMBODY AND HANDEXO_USE_PCH AND TARGET handexo_pch_simbody)
         # the shared PCH is built -fPIC; compile the tests the same way so gcc accepts it
@@ -43,3 +44,6 @@ handexo_add_test_suite(apps SIMBODY handexo::core)
 if(TARGET handexo_apps_tests)
     add_dependencies(handexo_apps_tests handexo)
 endif()
+
+# the fuzz targets' regression runners (and, with HANDEXO_BUILD_FUZZERS, the fuzzers)
+add_subdirectory(fuzz)

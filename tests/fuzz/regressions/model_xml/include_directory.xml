@@ -1,0 +1,3 @@
+<handexo version="1">
+  <include file="."/>
+</handexo>

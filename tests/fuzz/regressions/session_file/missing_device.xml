@@ -1,0 +1,3 @@
+<handexo version="1">
+  <Session name="s" device="missing.csv"/>
+</handexo>
