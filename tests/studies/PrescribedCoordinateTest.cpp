@@ -105,3 +105,28 @@ TEST(PrescribedCoordinate, ReportsUnknownCoordinatesAndMissingColumns) {
                      "belongs to no joint");
     }
 }
+
+TEST(PrescribedCoordinate, OneMotionPerCoordinateAndWithinItsRangeAndSpeed) {
+    const auto r = test::allTypes();
+    const auto errorOf = [&](const std::string& elements) {
+        return test::inputErrorOf([&] {
+            Model model(readModelString(test::modelXml(std::string(kPendulum) + elements), r,
+                                        "s.xml"),
+                        r);
+        });
+    };
+    EXPECT_EQ(errorOf("<PrescribedCoordinate name=\"a\" coordinate=\"swing\"/>\n"
+                      "<PrescribedCoordinate name=\"b\" coordinate=\"swing\"/>"),
+              "s.xml:6: error: PrescribedCoordinate 'b': coordinate 'swing' is already "
+              "prescribed by PrescribedCoordinate 'a' at s.xml:5");
+    // the pin's default range is [-180, 180] deg
+    EXPECT_EQ(errorOf("<PrescribedCoordinate name=\"a\" coordinate=\"swing\" "
+                      "shape=\"raised_cosine\" amplitude_deg=\"200\" period=\"1\"/>")
+                  .rfind("s.xml:5: error: PrescribedCoordinate 'a': the trajectory reaches 180", 0),
+              0u);
+    // 90 deg in a microsecond: 2.8e8 deg/s at its fastest
+    EXPECT_NE(errorOf("<PrescribedCoordinate name=\"a\" coordinate=\"swing\" "
+                      "shape=\"raised_cosine\" amplitude_deg=\"90\" period=\"1e-6\"/>")
+                  .find("the trajectory's speed reaches"),
+              std::string::npos);
+}
