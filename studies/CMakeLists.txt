@@ -25,6 +25,7 @@ handexo_add_library(NAME studies SIMBODY_PCH
         src/RunFiles.cpp
         src/RunParameters.cpp
         src/RunSummary.cpp
+        src/RunWatchdog.cpp
         src/StateRecorder.cpp
         src/StudyEdits.cpp
         src/StudyIntegrator.cpp
@@ -32,6 +33,7 @@ handexo_add_library(NAME studies SIMBODY_PCH
         src/StudyRunner.cpp
         src/StudyScenario.cpp
         src/StudySettings.cpp
+        src/StudyWatch.cpp
         src/StudyTypes.cpp
         src/Sweep.cpp
         src/SweepPlan.cpp

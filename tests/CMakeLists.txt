@@ -19,6 +19,7 @@ function(handexo_add_test_suite library)
     target_compile_definitions(${target} PRIVATE
         HANDEXO_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
         HANDEXO_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+        HANDEXO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
         HANDEXO_EXE="$<TARGET_FILE:handexo>")
     if(ARG_SIMBODY AND HANDEXO_USE_PCH AND TARGET handexo_pch_simbody)
         # the shared PCH is built -fPIC; compile the tests the same way so gcc accepts it
@@ -55,3 +56,5 @@ if(TARGET handexo_viewer_page)
     set_tests_properties(viewer_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
         ENVIRONMENT "HANDEXO_EXE=$<TARGET_FILE:handexo>;HANDEXO_MODELS_DIR=${PROJECT_SOURCE_DIR}/models;HANDEXO_TEST_DIR=${CMAKE_CURRENT_BINARY_DIR}/viewer_browser")
 endif()
+# the fuzz targets' regression runners (and, with HANDEXO_BUILD_FUZZERS, the fuzzers)
+add_subdirectory(fuzz)

@@ -2,6 +2,7 @@
 // The handexo subcommands. Each adds itself to the CLI11 app and runs when selected.
 
 #include <CLI/CLI.hpp>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,13 @@ class Registry;
 }  // namespace handexo
 
 namespace handexo::cli {
+
+/// A run that the watchdog stopped (unstable or timeout): its files are written; main prints the
+/// message and exits with code 3.
+class RunStopped : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
 
 /// Every component type the command line knows.
 const Registry& registry();

@@ -9,6 +9,7 @@
 #include "handexo/core/Model.h"
 #include "handexo/studies/HybridStudy.h"
 #include "handexo/studies/RunFiles.h"
+#include "handexo/studies/StudySettings.h"
 #include "handexo/studies/SweepPlan.h"
 #include "handexo/viewer/ViewerPage.h"
 
@@ -30,6 +31,7 @@ void addRunCommand(CLI::App& app) {
         std::string study, out;
         std::vector<std::string> settings;
         bool quiet = false, view = false;
+        double maxWallTime = -1;
     };
     auto o = std::make_shared<Options>();
     cmd->add_option("STUDY", o->study, "study file (.xml)")->required();
@@ -40,10 +42,14 @@ void addRunCommand(CLI::App& app) {
     cmd->add_option("--set", o->settings, "change an attribute: COMPONENT.ATTRIBUTE=VALUE");
     cmd->add_flag("--view", o->view, "also DIR/view.html, the run in 3D (as handexo view DIR)");
     cmd->add_flag("--quiet", o->quiet, "no progress bar");
+    cmd->add_option("--max-wall-time", o->maxWallTime,
+                    "stop the run (status timeout, exit code 3) after this many seconds")
+        ->check(CLI::NonNegativeNumber);
     cmd->callback([o] {
         if (o->view) requireViewerTemplate();  // what to install, before the run
         ModelSpec spec = readModelFile(o->study, registry());
         applySettings(spec, o->settings);
+        setMaxWallTime(spec, o->maxWallTime);
         Model model(std::move(spec), registry());
         HybridStudy study(model);
         ProgressBar bar("run", o->quiet);
@@ -52,6 +58,8 @@ void addRunCommand(CLI::App& app) {
         files.states = true;
         files.modelXml = runModelXml(model.spec(), registry());
         writeRunFiles(run, o->out, files);
+        for (const auto& w : run.summary.value("warnings", nlohmann::json::array()))
+            std::cerr << "handexo: warning: " << w.get<std::string>() << '\n';
         if (!o->quiet)
             std::cerr << "wrote " << o->out
                       << "/timeseries.csv, timeseries.sto, summary.json, states.csv, model.xml\n";
@@ -59,6 +67,9 @@ void addRunCommand(CLI::App& app) {
             writeViewFor({o->out}, {}, defaultViewPath(o->out));
             if (!o->quiet) std::cerr << "wrote " << defaultViewPath(o->out) << "\n";
         }
+        if (run.summary.value("status", "ok") != "ok")
+            throw RunStopped(run.summary.value("message", "") + " (the files hold the run up to " +
+                             "then)");
     });
 }
 

@@ -1,5 +1,6 @@
 #include "handexo/controllers/Controllers.h"
 
+#include "handexo/base/PhysicalLimits.h"
 #include "handexo/base/Registry.h"
 
 namespace handexo {
@@ -18,15 +19,18 @@ std::shared_ptr<const AttributeTable> pdAttributes() {
     detail::addControllerAttributes<S>(*t);
     t->real("kp", &S::kp)
         .unit("N*m/rad")
-        .bounds(Bounds::nonNegative())
+        .bounds(Bounds::closed(0, limits::kRotationalStiffness))
         .inState()
         .doc("proportional gain");
     t->real("kd", &S::kd)
         .unit("N*m*s/rad")
-        .bounds(Bounds::nonNegative())
+        .bounds(Bounds::closed(0, limits::kRotationalDamping))
         .inState()
         .doc("derivative gain");
-    t->angle("target_angle", &S::target_angle).inState().doc("desired motor angle theta_d");
+    t->angle("target_angle", &S::target_angle)
+        .bounds(Bounds::within(limits::kAngle))
+        .inState()
+        .doc("desired motor angle theta_d");
     return t;
 }
 
@@ -34,24 +38,26 @@ std::shared_ptr<const AttributeTable> admittanceAttributes() {
     using S = AdmittanceControllerSpec;
     auto t = AttributeTable::forRecord<S>();
     detail::addControllerAttributes<S>(*t);
+    // below a milligram the virtual point's x'' = F/m outruns any integrator step; a huge mass
+    // only divides (it holds the point where it starts)
     t->real("m", &S::m)
         .unit("kg")
-        .bounds(Bounds::positive())
+        .bounds(Bounds::closed(1e-6, 1e12))
         .inState()
         .doc("virtual end-effector mass");
     t->real("c", &S::c)
         .unit("N*s/m")
-        .bounds(Bounds::nonNegative())
+        .bounds(Bounds::closed(0, limits::kDamping))
         .inState()
         .doc("virtual end-effector damping");
     t->real("kp", &S::kp)
         .unit("N*m/rad")
-        .bounds(Bounds::nonNegative())
+        .bounds(Bounds::closed(0, limits::kRotationalStiffness))
         .inState()
         .doc("proportional gain");
     t->real("kd", &S::kd)
         .unit("N*m*s/rad")
-        .bounds(Bounds::nonNegative())
+        .bounds(Bounds::closed(0, limits::kRotationalDamping))
         .inState()
         .doc("derivative gain");
     return t;

@@ -2,10 +2,12 @@
 
 #include "StudyParts.h"
 #include "StudyRunner.h"
+#include "handexo/base/Diagnostics.h"
 #include "handexo/controllers/Controller.h"
 #include "handexo/core/Model.h"
 #include "handexo/core/SystemBuilder.h"
 #include "handexo/muscles/HillMuscle.h"
+#include "handexo/studies/LoadSharingSettings.h"
 #include "handexo/studies/PrescribedCoordinate.h"
 
 namespace handexo {
@@ -49,7 +51,6 @@ HybridStudy::HybridStudy(const Model& model, const ModelSpec& settings)
                          "a study has at most one <Report>");
     if (!reports.empty())
         p.report = dynamic_cast<const ReportSpec&>(settingsOf(p.settings, *reports.front()));
-    p.controller = &single<Controller>(model, "controller");
     p.muscles = model.componentsOf<HillMuscle>();
     for (const auto* c : model.componentsOf<PrescribedCoordinate>())
         p.prescribed.push_back(c->spec().coordinate);
@@ -65,6 +66,15 @@ HybridStudy::HybridStudy(const Model& model, const ModelSpec& settings)
     for (const auto& c : model.components())
         if (const auto* element = dynamic_cast<const AnalysisElement*>(c.get()))
             p.elements.emplace_back(element, &settingsOf(p.settings, *c));
+    p.controller = &single<Controller>(model, "controller");
+    // the settings may be a sweep's edit of the model's: checked as the model's were
+    Diagnostics checks;
+    StudySettings(p.study).validate(checks);
+    for (const auto& [element, spec] : p.elements)
+        if (const auto* sharing = dynamic_cast<const LoadSharingSettingsSpec*>(spec))
+            LoadSharingSettings(*sharing).validate(checks);
+    checks.throwIfErrors();
+    checkControllerSamples(p.study, *p.controller);
 }
 
 HybridStudy::~HybridStudy() = default;
@@ -77,11 +87,12 @@ StudyRun HybridStudy::run(const SimTK::State& initial,
                           const std::function<void(double)>& progress) const {
     StudyRunner runner(*m_parts, initial);
     for (int frame = 0; frame < runner.frames(); ++frame) {
-        runner.advance(frame);
+        if (!runner.advance(frame)) break;  // the watchdog stopped the run
         runner.inverseDynamics();
         runner.muscleState();
         runner.analyze();
         runner.record();
+        if (!runner.watch()) break;
         runner.feedBack();
         runner.reportProgress(progress);
     }

@@ -9,8 +9,8 @@
 #include <set>
 #include <thread>
 
-#include "handexo/base/Registry.h"
 #include "StudyEdits.h"
+#include "handexo/base/Registry.h"
 #include "handexo/core/Model.h"
 
 namespace handexo {
@@ -88,8 +88,8 @@ struct RunBatch::Impl {
         }
         const std::shared_ptr<const Model> model = it->second;
         SimTK::State state = model->initialState();
-        applyStateEdits(*model, edited, settings, [&](const SweepSetting& s) { return targetOf(s); },
-                        state);
+        applyStateEdits(
+            *model, edited, settings, [&](const SweepSetting& s) { return targetOf(s); }, state);
         const HybridStudy hybrid(*model, edited);
         StudyRun run = hybrid.run(state);
         if (!options.columns.empty()) run.table = keepColumns(run.table, options.columns);
@@ -137,7 +137,12 @@ std::vector<RunOutcome> RunBatch::run(const std::vector<std::vector<SweepSetting
         for (std::size_t k = next++; k < cases.size(); k = next++) {
             try {
                 out[k].run = m.runCase(cases[k], edited[k], id);
-                out[k].ok = true;
+                // a run the watchdog stopped (unstable, timeout) has a summary of part of the
+                // run: never a result to optimise on
+                const nlohmann::json& summary = out[k].run.summary;
+                const std::string status = summary.value("status", "ok");
+                out[k].ok = status == "ok";
+                if (!out[k].ok) out[k].error = status + ": " + summary.value("message", "");
             } catch (const std::exception& e) {
                 out[k].error = e.what();
             }

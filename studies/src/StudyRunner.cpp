@@ -5,6 +5,7 @@
 #include "RunParameters.h"
 #include "RunSummary.h"
 #include "StudyIntegrator.h"
+#include "StudyWatch.h"
 #include "handexo/controllers/Controller.h"
 #include "handexo/core/Model.h"
 #include "handexo/core/ModelOutputs.h"
@@ -28,10 +29,11 @@ StudyRunner::StudyRunner(const StudyParts& parts, const SimTK::State& initial)
       m_started(Clock::now()),
       m_lap(m_started),
       m_lastProgress(m_started),
+      m_watchdog(watchdogLimits(parts.study)),
       m_stateRecorder(*parts.model) {
     const Model& model = *parts.model;
     const StudySettingsSpec& s = parts.study;
-    m_frames = int(std::floor(s.duration / s.report_interval + 1e-9)) + 1;
+    m_frames = int(StudySettings::frameCount(s));  // at most max_frames
     for (const HillMuscle* m : parts.muscles) m_muscles.push_back(m->bind(model));
     m_muscleFrames.resize(m_muscles.size());
     m_initial = initial;
@@ -45,6 +47,11 @@ StudyRunner::StudyRunner(const StudyParts& parts, const SimTK::State& initial)
     m_integrator = makeStudyIntegrator(model.system(), s);
     // the time stepper handles the events (a sampled controller's loop) between frames
     m_stepper = std::make_unique<SimTK::TimeStepper>(model.system(), *m_integrator);
+    // control comes back to the watchdog at every event and internal step limit
+    m_stepper->setReportAllSignificantStates(true);
+    const std::string& cell = parts.controller->fields().load_cell;
+    m_ringDeflection = output(cell + ".deflection", "the run's watchdog");
+    m_ringForce = output(cell + ".force", "the run's watchdog");
     SimTK::State start = initial;
     model.system().prescribe(start);
     m_stepper->initialize(start);
@@ -91,15 +98,19 @@ void StudyRunner::lap(Stage stage) {
     m_lap = now;
 }
 
-void StudyRunner::advance(int frame) {
+bool StudyRunner::advance(int frame) {
     m_frame = frame;
     const double t = frameTime(frame, m_parts.study.report_interval);
-    if (frame > 0) m_stepper->stepTo(t);
+    if (frame > 0 && !advanceWatched(*m_stepper, *m_integrator, t, m_watchdog)) {
+        lap(Advance);
+        return false;
+    }
     const SimTK::State& s = state();
     if (std::abs(s.getTime() - t) > 1e-9 * std::max(1.0, t))
         throw std::runtime_error("the integrator stopped at t = " + std::to_string(s.getTime()) +
                                  " s instead of the frame at " + std::to_string(t) + " s");
     lap(Advance);
+    return true;
 }
 
 void StudyRunner::inverseDynamics() {
@@ -147,6 +158,15 @@ void StudyRunner::record() {
     lap(Record);
 }
 
+bool StudyRunner::watch() {
+    Vec3 deflection, force;
+    m_ringDeflection.calc(state(), deflection.data());
+    m_ringForce.calc(state(), force.data());
+    const bool goOn = watchFrame(m_watchdog, m_parts.model->built(), state(), deflection, force);
+    lap(Watch);
+    return goOn;
+}
+
 void StudyRunner::feedBack() {
     // (the frame's state is the integrator's own, as interpolation is off)
     for (std::size_t k = 0; k < m_analyses.size(); ++k) {
@@ -169,6 +189,7 @@ void StudyRunner::reportProgress(const std::function<void(double)>& progress) {
 StudyRun StudyRunner::finish() {
     StudyRun run;
     for (const auto& a : m_analyses) a->finish(run.summary);
+    addVerdict(m_watchdog, m_table, run.summary);
     run.table = std::move(m_table);
     run.states = std::move(m_states);
     run.summary["wall_time_s"] = std::chrono::duration<double>(Clock::now() - m_started).count();
@@ -178,6 +199,7 @@ StudyRun StudyRunner::finish() {
               {"muscle_state_s", m_seconds[MuscleState]},
               {"analyses_s", m_seconds[Analyses]},
               {"record_s", m_seconds[Record]},
+              {"watch_s", m_seconds[Watch]},
               {"integrator_steps", m_integrator->getNumStepsTaken()},
               {"realizations", m_integrator->getNumRealizations()}};
     for (std::size_t k = 0; k < m_analyses.size(); ++k)

@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "Recorder.h"
+#include "RunWatchdog.h"
 #include "StudyParts.h"
 #include "handexo/muscles/HillMuscle.h"
 #include "handexo/studies/HybridStudy.h"
@@ -24,15 +25,18 @@ public:
     ~StudyRunner() override;
 
     int frames() const { return m_frames; }
-    // the stages, in the order a frame runs them
-    void advance(int frame);
+    // the stages, in the order a frame runs them; advance and watch return false when the
+    // watchdog stopped the run (finish then reports why)
+    bool advance(int frame);
     void inverseDynamics();
     void muscleState();
     void analyze();
     void record();
+    bool watch();
     void feedBack();
     void reportProgress(const std::function<void(double)>& progress);
-    /// End of the run: the analyses' summary keys, timing, parameters.
+    /// End of the run: the analyses' summary keys, the watchdog's verdict (status, message,
+    /// warnings), timing, parameters.
     StudyRun finish();
 
     // StudyContext
@@ -49,7 +53,7 @@ public:
 
 private:
     using Clock = std::chrono::steady_clock;
-    enum Stage { Advance, InverseDynamics, MuscleState, Analyses, Record, StageCount };
+    enum Stage { Advance, InverseDynamics, MuscleState, Analyses, Record, Watch, StageCount };
     void makeAnalyses();
     void startAnalyses(const SimTK::State& initial);
     void lap(Stage stage);
@@ -64,6 +68,8 @@ private:
 
     std::unique_ptr<SimTK::Integrator> m_integrator;
     std::unique_ptr<SimTK::TimeStepper> m_stepper;
+    RunWatchdog m_watchdog;
+    BoundOutput m_ringDeflection, m_ringForce;  // what the watchdog bounds each frame
     std::vector<HillMuscle::Handle> m_muscles;
     std::vector<std::unique_ptr<FrameAnalysis>> m_analyses;
     std::vector<FrameAnalysis*> m_analysisView;

@@ -45,9 +45,10 @@ TEST(TuneCommand, BadInputIsExitTwoWithTheReasonAndWritesNothing) {
             "tune " + modelFile("studies/paper_admittance.xml") + " --out " + out + " " + args,
             dir);
     };
-    CommandResult r = run("--vary controller.m");
+    CommandResult r = run("--vary study.oscillation_threshold");
     EXPECT_EQ(r.code, 2);
-    EXPECT_NE(r.err.find("--vary 'controller.m': give a finite range, as controller.m:lo..hi"),
+    EXPECT_NE(r.err.find("--vary 'study.oscillation_threshold': give a finite range, as "
+                         "study.oscillation_threshold:lo..hi"),
               std::string::npos)
         << r.err;
     r = run("--vary controller.kp:0.1..10:log --constraint oscillating");

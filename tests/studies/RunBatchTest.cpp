@@ -51,18 +51,28 @@ TEST(RunBatch, AFailingRunIsRecordedAndABadEditStopsTheBatch) {
         readModelFile(std::string(HANDEXO_MODELS_DIR) + "/studies/paper_passive.xml", r);
     applySweepSetting(r, study, {"study", "duration", "0.05"}, "test");
     const RunBatch batch(study, r);
-    // a fixed step above the report interval: the integrator fails at once
+    // a fixed step above the report interval: each attribute is within its bounds, the pair is
+    // checked when the run's study is made, and the run fails with the Study's line
     const auto outcomes = batch.run({{{"study", "fixed_step", "0.01"}}, {}});
     EXPECT_FALSE(outcomes[0].ok);
-    EXPECT_NE(outcomes[0].error.find("Integrator"), std::string::npos) << outcomes[0].error;
+    EXPECT_NE(outcomes[0].error.find("paper_passive.xml:11: error: Study 'study': fixed_step must "
+                                     "not exceed report_interval"),
+              std::string::npos)
+        << outcomes[0].error;
     EXPECT_TRUE(outcomes[1].ok);
+    EXPECT_EQ(outcomes[1].run.summary["status"], "ok");
+    // a run the watchdog stops (its step budget spent) is no result: not ok, and says why
+    const auto stopped = batch.run({{{"study", "max_steps", "20"}}});
+    EXPECT_FALSE(stopped[0].ok);
+    EXPECT_EQ(stopped[0].run.summary["status"], "unstable");
+    EXPECT_EQ(stopped[0].error.rfind("unstable: ", 0), 0u) << stopped[0].error;
     EXPECT_NE(test::inputErrorOf([&] {
                   batch.run({{{"motr", "damping", "1"}}});
               }).find("the study has no component 'motr'; did you mean 'motor'?"),
               std::string::npos);
     EXPECT_NE(test::inputErrorOf([&] {
                   batch.run({{{"motor", "damping", "-1"}}});
-              }).find("damping must be >= 0"),
+              }).find("damping must be in [0, 10000]"),
               std::string::npos);
 }
 

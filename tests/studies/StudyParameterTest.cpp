@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "StudyTestUtil.h"
+#include "handexo/base/PhysicalLimits.h"
 #include "handexo/studies/StudyParameter.h"
 
 namespace handexo {
@@ -23,7 +24,7 @@ TEST(StudyParameter, ReadsRangesFromTheAttributeTableOrTheText) {
     const StudyParameter d = parseStudyParameter("motor.damping", types(), passive(), "--fit");
     EXPECT_EQ(d.name(), "motor.damping");
     EXPECT_EQ(d.lower, 0);
-    EXPECT_TRUE(std::isinf(d.upper));
+    EXPECT_EQ(d.upper, limits::kRotationalDamping);  // the table's bounds: physical limits
     EXPECT_DOUBLE_EQ(d.valueIn(types(), passive()), 0.104);
     const StudyParameter kp =
         parseStudyParameter("motor.damping:0.01..1:log", types(), passive(), "--vary");
@@ -72,8 +73,8 @@ TEST(StudyParameter, ErrorsNameTheParameterAndWhatIsExpected) {
         "error: --fit 'index_ring.ring_location': ring_location holds three numbers: name one as "
         "ring_location.x, .y or .z");
     EXPECT_EQ(error("motor.damping:-1..1"),
-              "error: --fit 'motor.damping:-1..1': range '-1..1' leaves the attribute's bounds (>= "
-              "0 N*m*s/rad)");
+              "error: --fit 'motor.damping:-1..1': range '-1..1' leaves the attribute's bounds (in "
+              "[0, 10000] N*m*s/rad)");
     EXPECT_EQ(error("motor.damping:1..0.5"),
               "error: --fit 'motor.damping:1..0.5': range '1..0.5': lo must be below hi");
     EXPECT_EQ(error("motor.damping:log"),

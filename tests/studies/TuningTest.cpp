@@ -93,9 +93,11 @@ TEST(Tuning, InputErrors) {
     const std::string file = std::string(HANDEXO_MODELS_DIR) + "/studies/paper_admittance.xml";
     const ModelSpec study = readModelFile(file, r);
     TuneSettings s;
-    s.parameters = parseStudyParameters("controller.m", r, study, "--vary");
+    // an attribute bounded only below
+    s.parameters = parseStudyParameters("study.oscillation_threshold", r, study, "--vary");
     EXPECT_EQ(test::inputErrorOf([&] { tune(study, file, {}, s, r); }),
-              "error: --vary 'controller.m': give a finite range, as controller.m:lo..hi");
+              "error: --vary 'study.oscillation_threshold': give a finite range, as "
+              "study.oscillation_threshold:lo..hi");
     s.parameters = parseStudyParameters("controller.m:0.01..1", r, study, "--vary");
     s.gains = {"controller.kq"};
     EXPECT_NE(test::inputErrorOf([&] {

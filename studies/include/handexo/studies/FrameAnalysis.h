@@ -5,7 +5,8 @@
 /// \par Life of a run
 /// HybridStudy::run calls, for every analysis in order: start (once, before the first frame);
 /// then each frame, after the stages advance, inverse dynamics and muscle state: analyze; after
-/// the frame is recorded: feedBack; and after the last frame: finish. An analysis keeps what it
+/// the frame is recorded and watched: feedBack; and after the last frame, or when the run's
+/// watchdog stopped it (FrameData::last is then never true): finish. An analysis keeps what it
 /// accumulates itself (one instance serves one run); it reads what the earlier stages computed
 /// from a FrameData and the State, and it may hand values to the system for the next interval in
 /// feedBack (the lagged muscle tension does).

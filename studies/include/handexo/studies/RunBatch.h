@@ -23,9 +23,12 @@ class Registry;
 
 /// One run of a batch: its result, or why it failed.
 struct RunOutcome {
+    /// The run ended with status ok: not when it threw, nor when the watchdog stopped it
     bool ok = false;
-    StudyRun run;       ///< when ok (the table only holds RunBatchOptions::columns)
-    std::string error;  ///< when not ok: the exception's message
+    /// the run (the table only holds RunBatchOptions::columns); a stopped one's rows end there
+    StudyRun run;
+    /// when not ok: the exception's message, or "unstable: ..." / "timeout: ..." and the cause
+    std::string error;
 };
 
 struct RunBatchOptions {
