@@ -5,7 +5,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "CliTestSupport.h"
@@ -86,6 +88,64 @@ TEST(Cli, SchemaListsAttributesWithUnitsAndDefaults) {
     const CommandResult unknown = cli("schema Bdy");
     EXPECT_EQ(unknown.code, 2);
     EXPECT_NE(unknown.err.find("did you mean 'Body'?"), std::string::npos) << unknown.err;
+}
+
+TEST(Cli, SchemaListsOutputsWithUnitsStagesAndStateHeldAttributes) {
+    const CommandResult r = cli("schema RingBushing --json");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto ring = nlohmann::json::parse(r.out)["RingBushing"];
+    std::map<std::string, nlohmann::json> outputs;
+    for (const auto& o : ring["outputs"]) outputs[o["name"]] = o;
+    for (const char* name : {"deflection", "force", "force_ground", "power", "dissipated_energy"})
+        EXPECT_EQ(outputs.count(name), 1u) << name;
+    EXPECT_EQ(outputs["deflection"]["unit"], "m");
+    EXPECT_EQ(outputs["deflection"]["stage"], "position");
+    EXPECT_EQ(outputs["deflection"]["type"], "vec3");
+    EXPECT_EQ(outputs["force"]["unit"], "N");
+    EXPECT_EQ(outputs["force"]["stage"], "velocity");  // the dampers need the speeds
+    EXPECT_EQ(outputs["power"]["unit"], "W");
+    EXPECT_EQ(outputs["power"]["type"], "real");
+    std::vector<std::string> inState;
+    for (const auto& a : ring["attributes"])
+        if (a.value("in_state", false)) inState.push_back(a["name"]);
+    EXPECT_EQ(inState, (std::vector<std::string>{"stiffness", "damping"}));
+    const CommandResult text = cli("schema RingBushing");
+    EXPECT_NE(text.out.find("outputs (in a <Report>: NAME.OUTPUT)"), std::string::npos) << text.out;
+}
+
+TEST(Cli, ValidateJsonListsEachComponentsOutputs) {
+    const CommandResult r = cli("validate " + model("hand_exo.xml") + " --json");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    const auto find = [](const nlohmann::json& list, const std::string& name) {
+        for (const auto& c : list)
+            if (c["name"] == name) return c;
+        return nlohmann::json();
+    };
+    const auto paths = [](const nlohmann::json& component) {
+        std::set<std::string> p;
+        for (const auto& o : component["outputs"]) {
+            EXPECT_TRUE(o.contains("unit") && o.contains("stage")) << o.dump();
+            p.insert(o["path"].get<std::string>());
+        }
+        return p;
+    };
+    const auto ring = paths(find(j["forces"], "index_ring"));
+    EXPECT_EQ(ring.count("index_ring.force"), 1u);
+    EXPECT_EQ(ring.count("index_ring.deflection"), 1u);
+    const auto hand = paths(find(j["bodies"], "hand"));
+    EXPECT_EQ(hand, (std::set<std::string>{"hand.position", "hand.orientation"}));
+    // a muscle has a moment arm output for each coordinate its path spans, no other
+    const auto fdi = find(j["muscles"], "FDI_ulnar");
+    const auto fdiOutputs = paths(fdi);
+    std::size_t arms = 0;
+    for (const auto& p : fdiOutputs) arms += p.rfind("FDI_ulnar.moment_arm_", 0) == 0;
+    EXPECT_EQ(arms, fdi["moment_arms"].size());
+    for (const auto& [coordinate, arm] : fdi["moment_arms"].items())
+        EXPECT_EQ(fdiOutputs.count("FDI_ulnar.moment_arm_" + coordinate), 1u) << coordinate;
+    for (const char* name : {"length", "lengthening_speed", "max_active_force", "passive_force",
+                             "tension"})
+        EXPECT_EQ(fdiOutputs.count(std::string("FDI_ulnar.") + name), 1u) << name;
 }
 
 TEST(Cli, RunWritesTheTableTwiceAndTheSummary) {
