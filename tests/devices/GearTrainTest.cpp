@@ -254,7 +254,7 @@ TEST(GearTrain, AFollowersCoordinateOutputsFollowTheDriver) {
     EXPECT_EQ(read("thumb_angle.value"), 0.3);
     EXPECT_EQ(read("thumb_angle.speed"), -1.2);
     // and a follower body's pose is the marker's geometry
-    double p[3];
+    double p[4];  // a quaternion: w, x, y, z
     bindOutput(m, "index_part.orientation", {}, "", "").calc(s, p);
     EXPECT_NEAR(p[0], std::cos(-0.15), 1e-15);
 }

@@ -42,7 +42,7 @@ namespace handexo {
 class Controller;
 class HillMuscle;
 class Model;
-class ComponentSpec;
+struct ComponentSpec;
 struct StudySettingsSpec;
 
 /// One muscle at one frame, as the muscle-state stage computed it.
