@@ -11,12 +11,14 @@ bool isCompliant(const HillMuscleSpec& m) {
     return m.tendon == HillMuscleSpec::kCompliant;
 }
 
-double pennationHeight(const HillMuscleSpec& m) {
+template <class M>
+double pennationHeight(const M& m) {
     return m.optimal_fiber_length * std::sin(m.pennation_angle);
 }
 
 // fibre state from the fibre's projection x on the tendon line and the tendon length
-FiberState fiberFromProjection(const HillMuscleSpec& m, double x, double tendonLength) {
+template <class M>
+FiberState fiberFromProjection(const M& m, double x, double tendonLength) {
     const double h = pennationHeight(m);
     FiberState f;
     f.fiberLength = std::sqrt(h * h + x * x);
@@ -29,7 +31,8 @@ FiberState fiberFromProjection(const HillMuscleSpec& m, double x, double tendonL
     return f;
 }
 
-void setFiberVelocity(const HillMuscleSpec& m, FiberState& f, double fiberVelocity) {
+template <class M>
+void setFiberVelocity(const M& m, FiberState& f, double fiberVelocity) {
     f.fiberVelocity = fiberVelocity;
     f.normalizedFiberVelocity =
         fiberVelocity / (m.optimal_fiber_length * m.max_contraction_velocity);
@@ -68,16 +71,26 @@ double solveEquilibriumProjection(const HillMuscleSpec& m, double pathLength, do
     return 0.5 * (lo + hi);
 }
 
-}  // namespace
-
-FiberState calcRigidTendonFiberState(const HillMuscleSpec& m, double pathLength,
-                                     double lengtheningSpeed) {
+template <class M>
+FiberState rigidTendonFiberState(const M& m, double pathLength, double lengtheningSpeed) {
     const double x = pathLength - m.tendon_slack_length;
     FiberState f = fiberFromProjection(m, std::max(0.0, x), m.tendon_slack_length);
     f.tendonStrain = 0;
     f.slack = x < 0;
     setFiberVelocity(m, f, lengtheningSpeed * f.cosPennation);
     return f;
+}
+
+}  // namespace
+
+FiberState calcRigidTendonFiberState(const HillMuscleSpec& m, double pathLength,
+                                     double lengtheningSpeed) {
+    return rigidTendonFiberState(m, pathLength, lengtheningSpeed);
+}
+
+FiberState calcRigidTendonFiberState(const FiberGeometry& m, double pathLength,
+                                     double lengtheningSpeed) {
+    return rigidTendonFiberState(m, pathLength, lengtheningSpeed);
 }
 
 FiberState calcEquilibriumFiberState(const HillMuscleSpec& m, double pathLength,

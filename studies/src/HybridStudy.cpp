@@ -5,7 +5,7 @@
 #include "handexo/controllers/Controller.h"
 #include "handexo/core/Model.h"
 #include "handexo/core/SystemBuilder.h"
-#include "handexo/muscles/HillMuscle.h"
+#include "handexo/muscles/Muscle.h"
 #include "handexo/studies/PrescribedCoordinate.h"
 
 namespace handexo {
@@ -50,7 +50,7 @@ HybridStudy::HybridStudy(const Model& model, const ModelSpec& settings)
     if (!reports.empty())
         p.report = dynamic_cast<const ReportSpec&>(settingsOf(p.settings, *reports.front()));
     p.controller = &single<Controller>(model, "controller");
-    p.muscles = model.componentsOf<HillMuscle>();
+    p.muscles = model.componentsOf<Muscle>();
     for (const auto* c : model.componentsOf<PrescribedCoordinate>())
         p.prescribed.push_back(c->spec().coordinate);
     if (p.prescribed.empty())

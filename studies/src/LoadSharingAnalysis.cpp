@@ -6,7 +6,7 @@
 
 #include "handexo/core/Model.h"
 #include "handexo/core/SystemBuilder.h"
-#include "handexo/muscles/HillMuscle.h"
+#include "handexo/muscles/Muscle.h"
 #include "handexo/studies/LoadSharingSolverFactory.h"
 
 namespace handexo {
@@ -56,7 +56,7 @@ void LoadSharingAnalysis::start(const StudyContext& study, const SimTK::State& i
     m_span.assign(nm, std::vector<int>(nc, -1));
     m_flexor.assign(nm, false);
     for (int i = 0; i < nm; ++i) {
-        const HillMuscle& muscle = *study.muscles()[i];
+        const Muscle& muscle = *study.muscles()[i];
         m_muscles.push_back(muscle.name());
         const MusclePath path = muscle.bindPath(model);
         for (int k = 0; k < nc; ++k) m_span[i][k] = path.findCoordinate(m_coordinates[k]);

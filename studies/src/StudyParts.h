@@ -13,7 +13,7 @@
 namespace handexo {
 
 class Controller;
-class HillMuscle;
+class Muscle;
 class Model;
 
 struct StudyParts {
@@ -22,7 +22,7 @@ struct StudyParts {
     StudySettingsSpec study;           // the <Study> element
     std::optional<ReportSpec> report;  // the <Report> element, if any
     const Controller* controller = nullptr;
-    std::vector<const HillMuscle*> muscles;
+    std::vector<const Muscle*> muscles;
     std::vector<std::string> prescribed;  // coordinates with a PrescribedCoordinate, file order
     std::string motionCoordinate;
     // the study file's analysis elements with their settings, then the program's factories

@@ -32,7 +32,7 @@ StudyRunner::StudyRunner(const StudyParts& parts, const SimTK::State& initial)
     const Model& model = *parts.model;
     const StudySettingsSpec& s = parts.study;
     m_frames = int(std::floor(s.duration / s.report_interval + 1e-9)) + 1;
-    for (const HillMuscle* m : parts.muscles) m_muscles.push_back(m->bind(model));
+    for (const Muscle* m : parts.muscles) m_muscles.push_back(m->bind(model));
     m_muscleFrames.resize(m_muscles.size());
     m_initial = initial;
     model.system().realize(m_initial, SimTK::Stage::Velocity);  // (a copy's cache is stale)
@@ -112,13 +112,13 @@ void StudyRunner::inverseDynamics() {
 void StudyRunner::muscleState() {
     const SimTK::State& s = state();
     for (std::size_t i = 0; i < m_muscles.size(); ++i) {
-        const HillMuscle& muscle = m_muscles[i].muscle();
+        const Muscle& muscle = m_muscles[i].muscle();
         MuscleFrame& m = m_muscleFrames[i];
         m_muscles[i].path().calcGeometry(s, m.geometry, true);
         const double length = m.geometry.length, speed = m.geometry.lengtheningSpeed;
         // the force-velocity extrapolation can dip below zero at extreme shortening speeds
         m.maxActiveForce = std::max(0.0, muscle.calcMaxActiveForce(length, speed));
-        m.passiveForce = muscle.calcPassiveForce(muscle.calcFiberState(length, speed));
+        m.passiveForce = muscle.calcPassiveForce(length, speed);
         m.appliedTension = m_muscles[i].tension().get(s);
     }
     m_data.index = m_frame;

@@ -10,7 +10,7 @@
 
 #include "Recorder.h"
 #include "StudyParts.h"
-#include "handexo/muscles/HillMuscle.h"
+#include "handexo/muscles/Muscle.h"
 #include "handexo/studies/HybridStudy.h"
 #include "handexo/studies/StateRecorder.h"
 
@@ -39,7 +39,7 @@ public:
     const Model& model() const override { return *m_parts.model; }
     const StudySettingsSpec& settings() const override { return m_parts.study; }
     const Controller& controller() const override { return *m_parts.controller; }
-    const std::vector<const HillMuscle*>& muscles() const override { return m_parts.muscles; }
+    const std::vector<const Muscle*>& muscles() const override { return m_parts.muscles; }
     const std::vector<std::string>& prescribedCoordinates() const override {
         return m_parts.prescribed;
     }
@@ -64,7 +64,7 @@ private:
 
     std::unique_ptr<SimTK::Integrator> m_integrator;
     std::unique_ptr<SimTK::TimeStepper> m_stepper;
-    std::vector<HillMuscle::Handle> m_muscles;
+    std::vector<Muscle::Handle> m_muscles;
     std::vector<std::unique_ptr<FrameAnalysis>> m_analyses;
     std::vector<FrameAnalysis*> m_analysisView;
     std::vector<std::size_t> m_analysisOffsets;

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "handexo/muscles/HillMuscle.h"
+#include "handexo/muscles/Muscle.h"
 #include "handexo/studies/LoadSharingAnalysis.h"
 #include "handexo/studies/StudySettings.h"
 
@@ -13,7 +13,7 @@ void TensionFeedback::start(const StudyContext& study, const SimTK::State&) {
     m_driven.clear();
     m_tensions.clear();
     for (int i = 0; i < int(study.muscles().size()); ++i) {
-        const HillMuscle& muscle = *study.muscles()[i];
+        const Muscle& muscle = *study.muscles()[i];
         const auto spanned = muscle.bindPath(study.model()).getCoordinateNames();
         const bool free = std::any_of(spanned.begin(), spanned.end(), [&](const std::string& c) {
             return std::find(prescribed.begin(), prescribed.end(), c) == prescribed.end();

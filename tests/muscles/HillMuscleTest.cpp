@@ -273,4 +273,26 @@ TEST(HillMuscle, OutputsAreItsPathAndForces) {
     EXPECT_EQ(tension, 12.5);
 }
 
+TEST(HillMuscle, MaxActiveForceIsClampedAtZeroForFastShortening) {
+    // OpenSim's Thelen2003Muscle returns max(0, fV) from calcfvInv; handexo's curve continues
+    // below 0 (ThelenCurves.h) and the clamp sits on the muscle's maximum active force
+    HillMuscleSpec s;
+    s.name = "m";
+    s.max_isometric_force = 100;
+    s.optimal_fiber_length = 0.1;
+    s.tendon_slack_length = 0.2;
+    s.pennation_angle = 0;
+    const HillMuscle m(s);
+    const double L = 0.3, vMax = s.optimal_fiber_length * s.max_contraction_velocity;
+    // a = 1: v' = v~, so v~ = -1.2 is past the end of Thelen's shortening branch
+    EXPECT_LT(calcForceVelocity(-1.2, 1.0, s), 0.0);
+    EXPECT_LT(calcMaxActiveForce(s, L, -1.2 * vMax), 0.0);
+    EXPECT_EQ(m.calcMaxActiveForce(L, -1.2 * vMax), 0.0);
+    // on the curve the clamp changes nothing
+    const double onCurve = calcMaxActiveForce(s, L, -0.5 * vMax);
+    EXPECT_GT(onCurve, 0.0);
+    EXPECT_EQ(m.calcMaxActiveForce(L, -0.5 * vMax), onCurve);
+    EXPECT_NEAR(onCurve, 100 * (1 - 0.5) / (1 + 0.5 / s.af), 1e-12);
+}
+
 }  // namespace handexo

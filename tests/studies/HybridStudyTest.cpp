@@ -6,6 +6,10 @@
 #include <cmath>
 
 #include "StudyTestUtil.h"
+#include "handexo/core/Model.h"
+#include "handexo/muscles/DeGrooteCurves.h"
+#include "handexo/muscles/DeGrooteMuscle.h"
+#include "handexo/muscles/HillMuscle.h"
 #include "handexo/studies/HybridStudy.h"
 #include "handexo/studies/StudySettings.h"
 
@@ -19,6 +23,30 @@ StudyRun shortPassiveRun(const std::string& file = "paper_passive.xml") {
     setAttribute(r, *spec.upd("study"), "duration", "0.3");
     Model model(spec, r);
     return HybridStudy(model).run(model.initialState());
+}
+
+// `spec` with every HillMuscle a DeGrooteMuscle of the same parameters and path, in place
+ModelSpec withDeGrooteMuscles(const ModelSpec& spec) {
+    ModelSpec out;
+    for (std::size_t i = 0; i < spec.size(); ++i) {
+        const auto* hill = dynamic_cast<const HillMuscleSpec*>(&spec.at(i));
+        if (!hill) {
+            out.add(spec.at(i).clone());
+            continue;
+        }
+        DeGrooteMuscleSpec d;
+        d.name = hill->name;
+        d.where = hill->where;
+        d.max_isometric_force = hill->max_isometric_force;
+        d.optimal_fiber_length = hill->optimal_fiber_length;
+        d.tendon_slack_length = hill->tendon_slack_length;
+        d.pennation_angle = hill->pennation_angle;
+        d.max_contraction_velocity = hill->max_contraction_velocity;
+        d.path_points = hill->path_points;
+        out.add(std::move(d));
+    }
+    out.sourceFile = spec.sourceFile;
+    return out;
 }
 }  // namespace
 
@@ -78,6 +106,49 @@ TEST(HybridStudy, MusclesBalanceTheIdTorquesAndTheFingerDrivesTheExoskeleton) {
         EXPECT_NEAR(T.column("id_torque_mcp_flexion")[r] - moment,
                     T.column("residual_mcp_flexion")[r], 1e-9);
     }
+}
+
+TEST(HybridStudy, PassiveStudyRunsWithDeGrooteMuscles) {
+    // the paper's passive study with all six muscles as De Groote muscles: the same paths and
+    // rigid tendons, so the same moment arms; only f_max (the active force-length and
+    // force-velocity curves) differs, and with it the activations
+    const auto r = test::allTypes();
+    ModelSpec thelen =
+        readModelFile(std::string(HANDEXO_MODELS_DIR) + "/studies/paper_passive.xml", r);
+    setAttribute(r, *thelen.upd("study"), "duration", "0.3");
+    const ModelSpec degroote = withDeGrooteMuscles(thelen);
+    Model hillModel(thelen, r), dgModel(degroote, r);
+    ASSERT_EQ(dgModel.componentsOf<DeGrooteMuscle>().size(), 6u);
+    ASSERT_TRUE(dgModel.componentsOf<HillMuscle>().empty());
+    const StudyRun th = HybridStudy(hillModel).run(hillModel.initialState());
+    const StudyRun dg = HybridStudy(dgModel).run(dgModel.initialState());
+    EXPECT_EQ(dg.summary["load_sharing_failures"], 0);
+    const Table &A = th.table, &B = dg.table;
+    ASSERT_EQ(A.rowCount(), B.rowCount());
+    const SimTK::State& s0 = dgModel.initialState();
+    double largest = 0;
+    for (const HillMuscle* hill : hillModel.componentsOf<HillMuscle>()) {
+        const std::string m = hill->name();
+        const auto& h = hill->spec();
+        // frame 0 is at rest: f_max = F0 fL cos(alpha) in both, so the ratio is that of fL
+        const double L = hill->bindPath(hillModel).calcLength(hillModel.initialState());
+        EXPECT_EQ(L, dgModel.findComponentAs<Muscle>(m)->bindPath(dgModel).calcLength(s0));
+        const double l = hill->calcFiberState(L, 0).normalizedFiberLength;
+        EXPECT_NEAR(B.column("fmax_" + m)[0] / A.column("fmax_" + m)[0],
+                    degroote::calcActiveForceLength(l) / calcActiveForceLength(l, h), 1e-9)
+            << m;
+        for (std::size_t k = 0; k < B.rowCount(); ++k) {
+            const double a = B.column("activation_" + m)[k];
+            ASSERT_TRUE(a >= 0 && a <= 1) << m << " " << k;
+            largest = std::max(largest, std::abs(a - A.column("activation_" + m)[k]));
+            // each run's force is its activation times its own f_max
+            EXPECT_NEAR(B.column("force_" + m)[k], a * B.column("fmax_" + m)[k], 1e-9);
+        }
+        // the moment arms are the model's, whatever the curves
+        EXPECT_EQ(B.column("moment_arm_" + m + "_mcp_flexion")[150],
+                  A.column("moment_arm_" + m + "_mcp_flexion")[150]);
+    }
+    EXPECT_GT(largest, 1e-4);  // the curves differ, and so do the activations
 }
 
 TEST(HybridStudy, ReducedGearTrainRunsAsTheConstrainedOne) {

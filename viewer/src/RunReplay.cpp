@@ -12,7 +12,7 @@
 #include "handexo/core/SystemBuilder.h"
 #include "handexo/devices/LoadCell.h"
 #include "handexo/devices/RingBushing.h"
-#include "handexo/muscles/HillMuscle.h"
+#include "handexo/muscles/Muscle.h"
 #include "handexo/studies/StateRecorder.h"
 
 namespace handexo {
@@ -60,11 +60,11 @@ ViewerModelInfo calcViewerModelInfo(const Model& model, const Table& timeseries)
     for (const Body* b : model.componentsOf<Body>()) info.bodies.push_back(b->name());
     // the driven coordinate is the timeseries' second column (HybridStudy)
     const std::string driven = timeseries.columnCount() > 1 ? timeseries.columns()[1] : "";
-    for (const HillMuscle* m : model.componentsOf<HillMuscle>()) {
+    for (const Muscle* m : model.componentsOf<Muscle>()) {
         ViewerModelInfo::Muscle muscle;
         muscle.name = m->name();
-        muscle.points = int(m->spec().path_points.size());
-        muscle.maxIsometricForce = m->spec().max_isometric_force;
+        muscle.points = int(m->pathPoints().size());
+        muscle.maxIsometricForce = m->getMaxIsometricForce();
         // a flexor of the driven coordinate pulls it positive (as the study's summary groups it)
         const int arm = timeseries.find("moment_arm_" + m->name() + "_" + driven);
         if (arm >= 0 && timeseries.rowCount() > 0) {
@@ -92,7 +92,7 @@ ViewerRun replayRun(const RunSource& source, const ViewerModelInfo& info,
     for (const auto& name : info.bodies) bodies.push_back(&built.frame(name));
     std::vector<MusclePath> paths;
     for (const auto& m : info.muscles)
-        paths.push_back(model.findComponentAs<HillMuscle>(m.name)->bindPath(model));
+        paths.push_back(model.findComponentAs<Muscle>(m.name)->bindPath(model));
     std::vector<RingBushing::Handle> rings;
     for (const auto& r : info.rings)
         rings.push_back(model.findComponentAs<RingBushing>(r.name)->bind(model));

@@ -76,9 +76,10 @@ public:
     void error(Diagnostics& diagnostics, const std::string& message) const;
 };
 
-/// Holds a copy of its spec; most components derive from this.
-template <class Spec>
-class ComponentOf : public Component {
+/// Holds a copy of its spec; most components derive from this. `Base` is Component or an
+/// interface derived from it (a Muscle).
+template <class Spec, class Base = Component>
+class ComponentOf : public Base {
 public:
     explicit ComponentOf(Spec spec) : m_spec(std::move(spec)) {}
     const ComponentSpec& baseSpec() const override { return m_spec; }

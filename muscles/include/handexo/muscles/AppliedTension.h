@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The tension a HillMuscle applies to the system, as a study sets it in a State.
+/// The tension a Muscle applies to the system, as a study sets it in a State.
 
 namespace SimTK {
 class State;
@@ -15,7 +15,7 @@ class PathTensionImpl;
 /// A handle on one muscle's applied tension T (N): a discrete variable of the State
 /// (Stage::Dynamics; default 0 N) read by the muscle's Force::Custom, which pulls the path's
 /// bodies with T along every segment. Setting it invalidates Stage::Dynamics of that State only.
-/// Get one from HillMuscle::bindTension once; set() and get() then look nothing up. Valid while
+/// Get one from Muscle::bindTension once; set() and get() then look nothing up. Valid while
 /// the Model it came from lives. T < 0 (pushing) is applied as given.
 ///
 /// T may also ramp linearly in time (rampTo): T is then a continuous function of the State's time,
@@ -35,7 +35,7 @@ public:
     bool isBound() const { return m_force != nullptr; }
 
 private:
-    friend class HillMuscle;
+    friend class Muscle;
     explicit AppliedTension(const detail::PathTensionImpl& force) : m_force(&force) {}
 
     const detail::PathTensionImpl* m_force = nullptr;

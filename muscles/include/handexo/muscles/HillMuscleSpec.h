@@ -6,15 +6,10 @@
 #include <vector>
 
 #include "handexo/base/ComponentSpec.h"
+#include "handexo/muscles/PathPointSpec.h"
 #include "handexo/muscles/ThelenCurves.h"
 
 namespace handexo {
-
-/// One point of a muscle path (`<PathPoint body="..." location="x y z"/>`), fixed on a body.
-struct PathPointSpec : Record {
-    std::string body;        ///< body the point is fixed on (or "ground")
-    Vec3 location{0, 0, 0};  ///< p_Bo_P, m, in the body frame B
-};
 
 /// A Hill-type musculotendon unit (Thelen 2003 curves, fixed-width pennation).
 struct HillMuscleSpec : SpecOf<HillMuscleSpec>, ThelenParameters {

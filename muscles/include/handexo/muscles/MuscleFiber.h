@@ -35,8 +35,20 @@ struct FiberState {
     bool slack = false;                  ///< path shorter than the tendon slack length
 };
 
+/// What the fibre kinematics need of any fibre model (DeGrooteMuscle's; HillMuscleSpec has the
+/// same members).
+struct FiberGeometry {
+    double optimal_fiber_length = 0;       ///< l_opt, m
+    double tendon_slack_length = 0;        ///< l_ts, m
+    double pennation_angle = 0;            ///< alpha0 at l_opt, rad
+    double max_contraction_velocity = 10;  ///< v_max, optimal fibre lengths per second (1/s)
+};
+
 /// Rigid-tendon kinematics from the path length L_MT (m) and lengthening speed v_MT (m/s).
 FiberState calcRigidTendonFiberState(const HillMuscleSpec& m, double pathLength,
+                                     double lengtheningSpeed);
+/// The same for any fibre model's geometry.
+FiberState calcRigidTendonFiberState(const FiberGeometry& m, double pathLength,
                                      double lengtheningSpeed);
 /// Compliant-tendon static equilibrium at activation `a` in [0, 1] (see the file comment).
 FiberState calcEquilibriumFiberState(const HillMuscleSpec& m, double pathLength,

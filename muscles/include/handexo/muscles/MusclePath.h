@@ -28,7 +28,7 @@
 #include <vector>
 
 #include "handexo/base/Attribute.h"
-#include "handexo/muscles/HillMuscleSpec.h"
+#include "handexo/muscles/PathPointSpec.h"
 
 namespace SimTK {
 class State;

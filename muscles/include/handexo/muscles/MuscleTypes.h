@@ -6,7 +6,7 @@ namespace handexo {
 
 class Registry;
 
-/// HillMuscle.
+/// HillMuscle, DeGrooteMuscle.
 void registerMuscleTypes(Registry& registry);
 
 }  // namespace handexo

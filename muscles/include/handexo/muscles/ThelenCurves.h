@@ -18,6 +18,17 @@
 ///    velocity-of-force relation is extended linearly for fV < 0 and for fV > threshold * Flen,
 ///    so the curve is defined and invertible for every velocity.
 ///
+/// \par Where this differs from OpenSim's Thelen2003Muscle
+/// OpenSim evaluates the rigid-tendon multiplier by inverting calcdlceN with Newton's method
+/// (calcfvInv, tolerance 1e-6) and returns max(0, fV): for fast shortening, v' < -1, its
+/// multiplier is clamped at 0 (calcInextensibleTendonActiveFiberForce, used by static
+/// optimization). handexo evaluates the same piecewise curve in closed form (no Newton
+/// tolerance), and calcForceVelocity does not clamp: below v' = -1 it continues on the tangent
+/// line at fV = 0 (negative fV), so that calcForceVelocityInverse stays its exact inverse. The
+/// clamp is applied where OpenSim applies it, to the force: HillMuscle::calcMaxActiveForce
+/// returns max(0, F0 fL fV cos(alpha)), so static optimization sees f_max = 0 for v' < -1, as in
+/// OpenSim (tested in HillMuscleTest, MaxActiveForceIsClampedAtZeroForFastShortening).
+///
 /// Source: Thelen, J Biomech Eng 125:70-77 (2003); OpenSim Thelen2003Muscle.cpp (see
 /// shared/reference/model-parameters.md section 6.1).
 

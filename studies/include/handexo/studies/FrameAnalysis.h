@@ -39,7 +39,7 @@ typedef Vector_<double> Vector;
 namespace handexo {
 
 class Controller;
-class HillMuscle;
+class Muscle;
 class Model;
 class ComponentSpec;
 struct StudySettingsSpec;
@@ -77,7 +77,7 @@ public:
     /// The study's controller (its motor and load cell are fields().motor, fields().load_cell).
     virtual const Controller& controller() const = 0;
     /// The muscles of the muscle-state stage, in FrameData::muscles order.
-    virtual const std::vector<const HillMuscle*>& muscles() const = 0;
+    virtual const std::vector<const Muscle*>& muscles() const = 0;
     /// The coordinates that follow a PrescribedCoordinate (the inverse-dynamics joints).
     virtual const std::vector<std::string>& prescribedCoordinates() const = 0;
     /// The coordinate whose motion defines the phases (closing while its speed >= 0).

@@ -1,0 +1,152 @@
+#pragma once
+/// \file
+/// What load sharing and a study need of a muscle: a musculotendon unit on a via-point path that
+/// pulls its path with a State-held tension. HillMuscle (Thelen 2003) and DeGrooteMuscle (De
+/// Groote et al. 2016) implement it; a muscle model of one's own derives from MuscleOf<Spec>.
+///
+/// \par What an implementation provides
+/// The force model only, as functions of the path length L_MT (m) and lengthening speed v_MT
+/// (m/s, lengthening positive):
+///  - calcMaxActiveForce: the maximum attainable active force along the tendon at this state, N,
+///    >= 0 (eq. 3's f_max; what static optimization scales by the activation);
+///  - calcPassiveForce: the passive force along the tendon at this state, N (activation 0);
+///  - calcTension: the musculotendon tension at activation a in [0, 1], N.
+/// The path (validation, body look-up, the Force::Custom that applies the tension, moment arms)
+/// is Muscle's own and the same for every model.
+///
+/// \par Outputs
+/// addOutputs() declares, for every muscle type: length, lengthening_speed,
+/// moment_arm_<coordinate> (one per spanned coordinate), max_active_force, passive_force,
+/// tension. A type adds its own after them.
+///
+/// \par A muscle of one's own
+/// \code
+/// struct LinearMuscleSpec : SpecOf<LinearMuscleSpec> {
+///     static constexpr const char* kTypeName = "LinearMuscle";
+///     double max_isometric_force = 0;
+///     std::vector<PathPointSpec> path_points;
+/// };
+/// class LinearMuscle : public MuscleOf<LinearMuscleSpec> {
+///     using MuscleOf::MuscleOf;
+///     double calcMaxActiveForce(double, double) const override { return
+///     spec().max_isometric_force; } double calcPassiveForce(double, double) const override {
+///     return 0; } double calcTension(double L, double v, double a) const override { return a *
+///     ...; }
+/// };
+/// \endcode
+/// and register it with Registry::add<LinearMuscleSpec, LinearMuscle>(doc, attributes, outputs),
+/// its attribute table holding addPathPoints<LinearMuscleSpec>() (examples/LinearMuscle.cpp).
+
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "handexo/base/Component.h"
+#include "handexo/base/Output.h"
+#include "handexo/muscles/AppliedTension.h"
+#include "handexo/muscles/MusclePath.h"
+#include "handexo/muscles/PathPointSpec.h"
+
+namespace handexo {
+
+class Muscle : public Component {
+public:
+    ComponentKind kind() const final { return ComponentKind::Muscle; }
+
+    /// The path's points, origin first, insertion last.
+    virtual const std::vector<PathPointSpec>& pathPoints() const = 0;
+    /// The muscle's force scale F0, N (the viewer's colour scale, summaries).
+    virtual double getMaxIsometricForce() const = 0;
+
+    /// Maximum attainable active force along the tendon at this state, N, >= 0.
+    virtual double calcMaxActiveForce(double pathLength, double lengtheningSpeed) const = 0;
+    /// Passive force along the tendon at this state (activation 0), N.
+    virtual double calcPassiveForce(double pathLength, double lengtheningSpeed) const = 0;
+    /// Musculotendon tension at `activation` in [0, 1], N.
+    virtual double calcTension(double pathLength, double lengtheningSpeed,
+                               double activation) const = 0;
+
+    // the path, the same for every muscle model (a type that overrides these calls them)
+    /// At least two points; no segment of zero length.
+    void validate(Diagnostics& diagnostics) const override;
+    /// Every PathPoint's body names a Body (reported at the PathPoint's line).
+    void connect(ConnectContext& context) override;
+    std::vector<std::string> requiredBodies() const override;
+    /// One Force::Custom pulling the path with the State-held tension (0 N by default).
+    void addToSystem(SystemBuilder& builder) const override;
+
+    /// The path bound to `model` (resolve once, evaluate every frame).
+    MusclePath bindPath(const Model& model) const;
+    /// The handle on this muscle's applied tension in `model` (resolve once, set every frame).
+    AppliedTension bindTension(const Model& model) const;
+
+    /// The muscle in a built model: its path and its applied tension, resolved once.
+    class Handle {
+    public:
+        const Muscle& muscle() const { return *m_muscle; }
+        const MusclePath& path() const { return m_path; }
+        const AppliedTension& tension() const { return m_tension; }
+        /// The path at `state` (Velocity), lengthening speed included.
+        PathGeometry calcGeometry(const SimTK::State& state) const;
+
+    private:
+        friend class Muscle;
+        Handle(const Muscle& muscle, MusclePath path, AppliedTension tension)
+            : m_muscle(&muscle), m_path(std::move(path)), m_tension(tension) {}
+        const Muscle* m_muscle;
+        MusclePath m_path;
+        AppliedTension m_tension;
+    };
+    Handle bind(const Model& model) const;
+
+    /// Declares the outputs every muscle has (see the file comment) in `table`.
+    static void addOutputs(OutputTable& table);
+    /// The attribute table of a <PathPoint> child.
+    static std::shared_ptr<const AttributeTable> pathPointAttributes();
+};
+
+/// Base of a muscle type whose spec `Spec` has `std::vector<PathPointSpec> path_points` and
+/// `double max_isometric_force` (N).
+template <class Spec>
+class MuscleOf : public ComponentOf<Spec, Muscle> {
+public:
+    using ComponentOf<Spec, Muscle>::ComponentOf;
+    const std::vector<PathPointSpec>& pathPoints() const override {
+        return this->spec().path_points;
+    }
+    double getMaxIsometricForce() const override { return this->spec().max_isometric_force; }
+};
+
+/// Adds the `<PathPoint>` children of a muscle spec S (member `path_points`) to `table`.
+template <class S>
+void addPathPoints(AttributeTable& table) {
+    table.children<S, PathPointSpec>("PathPoint", &S::path_points, Muscle::pathPointAttributes(),
+                                     "a point of the path: origin first, insertion last");
+}
+
+/// Adds the Hill-type parameters every fibre model shares (members max_isometric_force,
+/// optimal_fiber_length, tendon_slack_length, pennation_angle of S) to `table`.
+template <class S>
+void addHillParameters(AttributeTable& t) {
+    t.real<S>("max_isometric_force", &S::max_isometric_force)
+        .unit("N")
+        .required()
+        .bounds(Bounds::positive())
+        .doc("maximum isometric force F0");
+    t.real<S>("optimal_fiber_length", &S::optimal_fiber_length)
+        .unit("m")
+        .required()
+        .bounds(Bounds::positive())
+        .doc("fibre length l_opt at which the active force peaks");
+    t.real<S>("tendon_slack_length", &S::tendon_slack_length)
+        .unit("m")
+        .required()
+        .bounds(Bounds::positive())
+        .doc("tendon length l_ts below which the tendon is slack");
+    t.angle<S>("pennation_angle", &S::pennation_angle)
+        .bounds({0, M_PI / 2, true, false})
+        .doc("pennation angle at the optimal fibre length (fixed-width pennation)");
+}
+
+}  // namespace handexo
