@@ -10,6 +10,8 @@ target_compile_definitions(handexo PRIVATE HANDEXO_VERSION="${PROJECT_VERSION}"
     HANDEXO_SOURCE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
     HANDEXO_INSTALLED_MODELS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/handexo/models")
 target_compile_options(handexo PRIVATE ${HANDEXO_WARNINGS})
+# plugins (handexo/base/Plugin.h) bind their calls into handexo to the executable's symbols
+set_target_properties(handexo PROPERTIES ENABLE_EXPORTS ON)
 if(HANDEXO_WITH_MPI)
     find_package(MPI REQUIRED COMPONENTS CXX)
     target_link_libraries(handexo PRIVATE MPI::MPI_CXX ${CMAKE_DL_LIBS})

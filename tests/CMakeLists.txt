@@ -55,3 +55,15 @@ if(TARGET handexo_viewer_page)
     set_tests_properties(viewer_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
         ENVIRONMENT "HANDEXO_EXE=$<TARGET_FILE:handexo>;HANDEXO_MODELS_DIR=${PROJECT_SOURCE_DIR}/models;HANDEXO_TEST_DIR=${CMAKE_CURRENT_BINARY_DIR}/viewer_browser")
 endif()
+
+# plugins of the tests' own (handexo/base/Plugin.h): one that adds a type, one of another version
+if(TARGET handexo_apps_tests)
+    add_library(handexo_test_plugin MODULE plugins/TestPlugin.cpp)
+    add_library(handexo_wrong_version_plugin MODULE plugins/WrongVersionPlugin.cpp)
+    target_link_libraries(handexo_test_plugin PRIVATE handexo::base)
+    add_dependencies(handexo_apps_tests handexo_test_plugin handexo_wrong_version_plugin)
+    target_link_libraries(handexo_apps_tests PRIVATE handexo::base)
+    target_compile_definitions(handexo_apps_tests PRIVATE
+        HANDEXO_TEST_PLUGIN="$<TARGET_FILE:handexo_test_plugin>"
+        HANDEXO_WRONG_VERSION_PLUGIN="$<TARGET_FILE:handexo_wrong_version_plugin>")
+endif()

@@ -14,8 +14,12 @@ class Registry;
 
 namespace handexo::cli {
 
-/// Every component type the command line knows.
+/// Every component type the command line knows: the libraries' and the loaded plugins'.
 const Registry& registry();
+/// Loads plugins (handexo/base/Plugin.h) into registry(); call before any command runs.
+void loadPlugins(const std::vector<std::string>& paths);
+/// Loads the plugins the HANDEXO_PLUGINS variable lists (colon-separated).
+void loadEnvironmentPlugins();
 
 /// Applies --set COMPONENT.ATTRIBUTE=VALUE edits to `spec` (InputError naming the --set) and
 /// returns them parsed.

@@ -10,6 +10,13 @@ int main(int argc, char** argv) {
     CLI::App app{"handexo: a human hand wearing a 1-DOF rehabilitation exoskeleton, on Simbody"};
     app.require_subcommand(1);
     app.set_version_flag("--version", std::string(HANDEXO_VERSION));
+    // plugins are loaded as the option is parsed, before the subcommand runs
+    app.add_option_function<std::vector<std::string>>(
+           "--plugin",
+           [](const std::vector<std::string>& paths) { handexo::cli::loadPlugins(paths); },
+           "load a plugin (a shared library adding component types) before the command; "
+           "repeatable; HANDEXO_PLUGINS=A.so:B.so loads more")
+        ->type_name("PATH.so");
     handexo::cli::addValidateCommand(app);
     handexo::cli::addSchemaCommand(app);
     handexo::cli::addRunCommand(app);
@@ -24,6 +31,7 @@ int main(int argc, char** argv) {
     handexo::cli::addCalibrateCommand(app);
     handexo::cli::addTuneCommand(app);
     try {
+        handexo::cli::loadEnvironmentPlugins();
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         const int code = app.exit(e);
