@@ -5,6 +5,7 @@
 
 #include "ControllerImpl.h"
 #include "handexo/core/Model.h"
+#include "handexo/core/ModelOutputs.h"
 #include "handexo/core/PinJoint.h"
 #include "handexo/devices/Motor.h"
 #include "handexo/devices/RingBushing.h"
@@ -91,7 +92,29 @@ void Controller::initState(const Model& model, SimTK::State& state) const {
     // the ring centre now, turned back to zero motor angle
     k.ring = m_cell->bind(built).ringCentreInGround(state);
     k.ring = k.ringAt(-built.getCoordinateValue(state, m_motor->spec().coordinate));
-    implOf(built, name()).initialize(state, k);
+    const ControllerImpl& impl = implOf(built, name());
+    impl.setOutputsRead(bindOutputsRead(model));
+    impl.initialize(state, k);
+}
+
+std::vector<BoundOutput> Controller::bindOutputsRead(const Model& model) const {
+    std::vector<BoundOutput> outputs;
+    int values = 0;
+    for (const std::string& path : outputsRead()) {
+        BoundOutput o = bindOutput(model, path, location(), typeName(), name());
+        if (o.info->stage > OutputStage::Velocity)
+            throw InputError(location(), typeName(), name(),
+                             "a control law can read outputs of stage Position or Velocity; '" +
+                                 path + "' needs " + toString(o.info->stage));
+        values += o.width();
+        outputs.push_back(std::move(o));
+    }
+    if (values > kMaxControlOutputValues)
+        throw InputError(location(), typeName(), name(),
+                         "a control law can read at most " +
+                             std::to_string(kMaxControlOutputValues) + " output values (got " +
+                             std::to_string(values) + ")");
+    return outputs;
 }
 
 Controller::Handle Controller::bind(const Model& model) const {

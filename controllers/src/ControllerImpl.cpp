@@ -91,6 +91,11 @@ ControlInputs ControllerImpl::calcInputs(const State& state,
     in.motorAngle = gear.getOneQ(state, m_motorQ);
     in.motorSpeed = gear.getOneU(state, m_motorQ);
     in.force = m_cell.sensorToGround(state, fromSimTK(forceInSensor));
+    double* value = in.outputs.data();
+    for (const BoundOutput& o : m_outputs) {
+        o.calc(state, value);
+        value += o.width();
+    }
     return in;
 }
 

@@ -34,6 +34,9 @@ public:
     void sample(SimTK::State& state) const;
 
     ControllerReport calcReport(const SimTK::State& state) const;
+    /// The outputs the law reads (Controller::outputsRead), bound; called once, by
+    /// Controller::initState while the Model is built, before initialize.
+    void setOutputsRead(std::vector<BoundOutput> outputs) const { m_outputs = std::move(outputs); }
     /// The continuous loop's command at `state`.
     ControlOutputs calcContinuousOutputs(const SimTK::State& state) const;
     const Controller& controller() const { return m_controller; }
@@ -58,6 +61,8 @@ private:
     mutable SimTK::DiscreteVariableIndex m_kinematicsIndex;
     mutable SimTK::DiscreteVariableIndex m_sampledStateIndex, m_heldIndex, m_bufferIndex;
     mutable SimTK::ZIndex m_zIndex;
+    // the model outputs the law reads, bound once while the Model is built
+    mutable std::vector<BoundOutput> m_outputs;
 };
 
 /// Runs ControllerImpl::sample at the controller's rate: at t_k = k / rate (k = 0, 1, ...), each

@@ -8,14 +8,14 @@ namespace {
 
 std::shared_ptr<const AttributeTable> passiveAttributes() {
     auto t = AttributeTable::forRecord<PassiveControllerSpec>();
-    detail::addControllerAttributes<PassiveControllerSpec>(*t);
+    addControllerAttributes<PassiveControllerSpec>(*t);
     return t;
 }
 
 std::shared_ptr<const AttributeTable> pdAttributes() {
     using S = PDControllerSpec;
     auto t = AttributeTable::forRecord<S>();
-    detail::addControllerAttributes<S>(*t);
+    addControllerAttributes<S>(*t);
     t->real("kp", &S::kp)
         .unit("N*m/rad")
         .bounds(Bounds::nonNegative())
@@ -33,7 +33,7 @@ std::shared_ptr<const AttributeTable> pdAttributes() {
 std::shared_ptr<const AttributeTable> admittanceAttributes() {
     using S = AdmittanceControllerSpec;
     auto t = AttributeTable::forRecord<S>();
-    detail::addControllerAttributes<S>(*t);
+    addControllerAttributes<S>(*t);
     t->real("m", &S::m)
         .unit("kg")
         .bounds(Bounds::positive())

@@ -24,12 +24,18 @@ struct RingKinematics {
     double motorAngleClosestTo(const std::array<double, 3>& x, double near) const;
 };
 
+/// The most numbers a law may read from model outputs (a Vec3 output counts three).
+constexpr int kMaxControlOutputValues = 16;
+
 /// What a law reads at one instant.
 struct ControlInputs {
     double time = 0;                       ///< s
     double motorAngle = 0;                 ///< theta, rad
     double motorSpeed = 0;                 ///< theta dot, rad/s
     std::array<double, 3> force{0, 0, 0};  ///< measured ring force (finger on ring), N, in ground
+    /// The values of the model outputs its controller reads (Controller::outputsRead), in that
+    /// order, each output's numbers in turn (a Vec3 takes three); zero beyond them.
+    std::array<double, kMaxControlOutputValues> outputs{};
 };
 
 /// One internal state of a law (an output of its controller, by this name).

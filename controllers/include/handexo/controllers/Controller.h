@@ -66,6 +66,12 @@ public:
 
     virtual const ControllerFields& fields() const = 0;
     virtual const ControlLaw& law() const = 0;
+    /// Model outputs the law reads besides the motor and the load cell, by path
+    /// (`COMPONENT.OUTPUT`, e.g. `mcp_flexion.value`): resolved once when the model is built
+    /// (an unknown path is an InputError at this controller's line, with a did-you-mean), then
+    /// evaluated every time the law runs into ControlInputs::outputs. Only outputs of stage
+    /// Position or Velocity: the law runs while the system computes its forces. None by default.
+    virtual std::vector<std::string> outputsRead() const { return {}; }
     bool isSampled() const { return fields().sample_rate > 0; }
     /// The coordinate of the ring part's gear (fields().ring_gear, or the one found in connect).
     const std::string& ringGear() const { return m_ringGear; }
@@ -85,6 +91,8 @@ public:
     static std::shared_ptr<const OutputTable> outputsFor(const ControlLaw& law);
 
 private:
+    std::vector<BoundOutput> bindOutputsRead(const Model& model) const;
+
     const Motor* m_motor = nullptr;
     const LoadCell* m_cell = nullptr;
     std::string m_ringJoint, m_ringGear;
@@ -107,8 +115,9 @@ private:
     L m_law;
 };
 
-namespace detail {
-/// Adds the ControllerFields attributes to a controller's table.
+/// Adds the ControllerFields attributes (motor, load_cell, ring_gear, gear_ratio, sample_rate,
+/// delay) to the table of a controller spec S deriving from ControllerFields; a new controller's
+/// attributes() calls it first, then adds its law's parameters with .inState().
 template <class S>
 void addControllerAttributes(AttributeTable& t) {
     t.reference<S>("motor", &S::motor).refersTo("Motor").doc("the motor it drives");
@@ -125,6 +134,5 @@ void addControllerAttributes(AttributeTable& t) {
         .bounds(Bounds::nonNegative())
         .doc("age of the sensor readings the loop uses (sampled mode)");
 }
-}  // namespace detail
 
 }  // namespace handexo
