@@ -1,6 +1,7 @@
 #include "handexo/muscles/DeGrooteMuscle.h"
 
 #include <algorithm>
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "handexo/muscles/DeGrooteCurves.h"
@@ -12,6 +13,31 @@ FiberGeometry geometryOf(const DeGrooteMuscleSpec& s) {
     return {s.optimal_fiber_length, s.tendon_slack_length, s.pennation_angle,
             s.max_contraction_velocity};
 }
+
+// the fibre at projection x on the tendon line (fixed-width pennation), tendon L - x
+FiberState fiberAt(const DeGrooteMuscleSpec& s, double pathLength, double x) {
+    const double h = s.optimal_fiber_length * std::sin(s.pennation_angle);
+    FiberState f;
+    f.fiberLength = std::sqrt(h * h + x * x);
+    f.normalizedFiberLength = f.fiberLength / s.optimal_fiber_length;
+    f.cosPennation = f.fiberLength > 0 ? x / f.fiberLength : 0.0;
+    f.pennationAngle = f.fiberLength > 0 ? std::atan2(h, x) : M_PI / 2;
+    f.tendonLength = pathLength - x;
+    f.tendonStrain = f.tendonLength / s.tendon_slack_length - 1.0;
+    return f;
+}
+
+// normalised fibre force along the tendon minus tendon force, zero fibre velocity
+double residual(const DeGrooteMuscleSpec& s, double pathLength, double x, double a) {
+    const FiberState f = fiberAt(s, pathLength, x);
+    const double l = f.normalizedFiberLength;
+    const double fibre =
+        (a * degroote::calcActiveForceLength(l) +
+         degroote::calcPassiveForceLength(l, s.passive_fiber_strain_at_one_norm_force)) *
+        f.cosPennation;
+    const double kT = degroote::calcTendonStiffness(s.tendon_strain_at_one_norm_force);
+    return fibre - degroote::calcTendonForceLength(1.0 + f.tendonStrain, kT);
+}
 }  // namespace
 
 std::shared_ptr<const AttributeTable> DeGrooteMuscle::attributes() {
@@ -19,8 +45,8 @@ std::shared_ptr<const AttributeTable> DeGrooteMuscle::attributes() {
     auto t = AttributeTable::forRecord<S>();
     addHillParameters<S>(*t);
     t->text<S>("tendon", &S::tendon)
-        .choices({S::kRigid})
-        .doc("rigid: l_T = l_ts (a compliant tendon is not implemented for this model)");
+        .choices({S::kRigid, S::kCompliant})
+        .doc("rigid: l_T = l_ts; compliant: fibre length from static force equilibrium");
     t->real<S>("max_contraction_velocity", &S::max_contraction_velocity)
         .unit("1/s")
         .bounds(Bounds::positive())
@@ -39,6 +65,30 @@ FiberState DeGrooteMuscle::calcFiberState(double pathLength, double lengtheningS
     return calcRigidTendonFiberState(geometryOf(spec()), pathLength, lengtheningSpeed);
 }
 
+FiberState DeGrooteMuscle::calcEquilibriumFiberState(double pathLength, double activation) const {
+    const DeGrooteMuscleSpec& s = spec();
+    // from x = L (no tendon: the fibre wins) down until the tendon wins
+    double hi = pathLength;
+    const double step = s.tendon_slack_length * s.tendon_strain_at_one_norm_force / 16.0;
+    double lo = std::max(0.0, hi - step);
+    while (lo > 0 && residual(s, pathLength, lo, activation) > 0) {
+        hi = lo;
+        lo = std::max(0.0, lo - step);
+    }
+    if (residual(s, pathLength, lo, activation) > 0 ||
+        residual(s, pathLength, hi, activation) <= 0) {
+        FiberState slack =
+            fiberAt(s, pathLength, std::max(0.0, pathLength - s.tendon_slack_length));
+        slack.slack = true;
+        return slack;
+    }
+    for (int i = 0; i < 200 && hi - lo > 1e-16 * (1.0 + hi); ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (residual(s, pathLength, mid, activation) > 0 ? hi : lo) = mid;
+    }
+    return fiberAt(s, pathLength, 0.5 * (lo + hi));
+}
+
 double DeGrooteMuscle::calcMaxActiveForce(double pathLength, double lengtheningSpeed) const {
     const FiberState f = calcFiberState(pathLength, lengtheningSpeed);
     const double force = spec().max_isometric_force *
@@ -48,7 +98,8 @@ double DeGrooteMuscle::calcMaxActiveForce(double pathLength, double lengtheningS
 }
 
 double DeGrooteMuscle::calcPassiveForce(double pathLength, double lengtheningSpeed) const {
-    const FiberState f = calcFiberState(pathLength, lengtheningSpeed);
+    const FiberState f = isTendonCompliant() ? calcEquilibriumFiberState(pathLength, 0)
+                                             : calcFiberState(pathLength, lengtheningSpeed);
     return spec().max_isometric_force *
            degroote::calcPassiveForceLength(f.normalizedFiberLength,
                                             spec().passive_fiber_strain_at_one_norm_force) *
@@ -57,6 +108,13 @@ double DeGrooteMuscle::calcPassiveForce(double pathLength, double lengtheningSpe
 
 double DeGrooteMuscle::calcTension(double pathLength, double lengtheningSpeed,
                                    double activation) const {
+    if (isTendonCompliant()) {
+        const FiberState e = calcEquilibriumFiberState(pathLength, activation);
+        if (e.slack) return 0;
+        const double kT = degroote::calcTendonStiffness(spec().tendon_strain_at_one_norm_force);
+        return spec().max_isometric_force *
+               degroote::calcTendonForceLength(1.0 + e.tendonStrain, kT);
+    }
     const FiberState f = calcFiberState(pathLength, lengtheningSpeed);
     const double l = f.normalizedFiberLength;
     const double active = activation * degroote::calcActiveForceLength(l) *

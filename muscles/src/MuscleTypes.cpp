@@ -11,7 +11,8 @@ void registerMuscleTypes(Registry& r) {
         "Hill-type muscle (Thelen 2003) on a via-point path; applies a State-held tension",
         HillMuscle::attributes(), HillMuscle::outputs());
     r.add<DeGrooteMuscleSpec, DeGrooteMuscle>(
-        "muscle with De Groote et al. 2016's smooth curves on a via-point path, rigid tendon",
+        "muscle with De Groote et al. 2016's smooth curves on a via-point path, rigid or compliant "
+        "tendon",
         DeGrooteMuscle::attributes(), DeGrooteMuscle::outputs());
 }
 

@@ -77,17 +77,41 @@ TEST(DeGrooteMuscle, ForcesAreTheCurvesOnTheRigidTendonFibre) {
     EXPECT_EQ(m.calcTension(0.29, 0, 1), 0.0);
 }
 
-TEST(DeGrooteMuscle, CompliantTendonIsRefusedWithTheChoices) {
+TEST(DeGrooteMuscle, CompliantTendonIsInEquilibriumWithTheFibre) {
     const Registry r = test::muscleRegistry();
-    try {
-        test::buildModel(oneMuscle("DeGrooteMuscle", R"(tendon="compliant")"), r, "dg.xml");
-        FAIL() << "a compliant DeGrooteMuscle was accepted";
-    } catch (const InputError& e) {
-        const std::string what = e.what();
-        EXPECT_NE(what.find("dg.xml:4"), std::string::npos) << what;
-        EXPECT_NE(what.find("tendon"), std::string::npos) << what;
-        EXPECT_NE(what.find("rigid"), std::string::npos) << what;
+    const auto model = test::buildModel(oneMuscle("DeGrooteMuscle", R"(tendon="compliant")"), r);
+    const DeGrooteMuscle& m = *model->findComponentAs<DeGrooteMuscle>("m");
+    ASSERT_TRUE(m.isTendonCompliant());
+    const double kT = degroote::calcTendonStiffness();
+    for (double L : {0.345, 0.35, 0.36}) {
+        for (double a : {0.0, 0.3, 1.0}) {
+            const FiberState f = m.calcEquilibriumFiberState(L, a);
+            ASSERT_FALSE(f.slack) << L << " " << a;
+            // the tendon carries what the fibre pulls along it (fV = 1 at zero fibre speed)
+            const double l = f.normalizedFiberLength;
+            const double fibre =
+                100 *
+                (a * degroote::calcActiveForceLength(l) + degroote::calcPassiveForceLength(l)) *
+                f.cosPennation;
+            const double tension = m.calcTension(L, 0, a);
+            EXPECT_NEAR(tension, fibre, 1e-9) << L << " " << a;
+            EXPECT_NEAR(tension, 100 * degroote::calcTendonForceLength(1 + f.tendonStrain, kT),
+                        1e-12);
+            EXPECT_NEAR(f.tendonLength + f.fiberLength * f.cosPennation, L, 1e-15);
+            EXPECT_GT(f.tendonLength, 0.3);  // stretched
+        }
     }
+    // a stiffer tendon approaches the rigid one
+    const auto stiff = test::buildModel(
+        oneMuscle("DeGrooteMuscle", R"(tendon="compliant" tendon_strain_at_one_norm_force="1e-4")"),
+        r);
+    const auto rigid = test::buildModel(oneMuscle("DeGrooteMuscle"), r);
+    const double Ts = stiff->findComponentAs<DeGrooteMuscle>("m")->calcTension(0.35, 0, 1);
+    const double Tr = rigid->findComponentAs<DeGrooteMuscle>("m")->calcTension(0.35, 0, 1);
+    EXPECT_NEAR(Ts, Tr, 2e-3 * Tr);
+    EXPECT_LT(m.calcTension(0.35, 0, 1), Tr);  // compliance lets the fibre shorten
+    // a slack path pulls nothing
+    EXPECT_EQ(m.calcTension(0.29, 0, 1), 0.0);
 }
 
 TEST(DeGrooteMuscle, OutputsAreThoseOfEveryMuscleAndItsFibre) {
