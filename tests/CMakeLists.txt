@@ -58,3 +58,15 @@ if(TARGET handexo_viewer_page)
 endif()
 # the fuzz targets' regression runners (and, with HANDEXO_BUILD_FUZZERS, the fuzzers)
 add_subdirectory(fuzz)
+
+# plugins of the tests' own (handexo/base/Plugin.h): one that adds a type, one of another version
+if(TARGET handexo_apps_tests)
+    add_library(handexo_test_plugin MODULE plugins/TestPlugin.cpp)
+    add_library(handexo_wrong_version_plugin MODULE plugins/WrongVersionPlugin.cpp)
+    target_link_libraries(handexo_test_plugin PRIVATE handexo::base)
+    add_dependencies(handexo_apps_tests handexo_test_plugin handexo_wrong_version_plugin)
+    target_link_libraries(handexo_apps_tests PRIVATE handexo::base)
+    target_compile_definitions(handexo_apps_tests PRIVATE
+        HANDEXO_TEST_PLUGIN="$<TARGET_FILE:handexo_test_plugin>"
+        HANDEXO_WRONG_VERSION_PLUGIN="$<TARGET_FILE:handexo_wrong_version_plugin>")
+endif()

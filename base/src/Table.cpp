@@ -209,6 +209,12 @@ Table parseTable(const std::string& text, const std::string& fileName) {
         diagnostics.throwIfErrors();
     }
     Table table(split(line, !sto));
+    // (a table of no columns would hold no rows, whatever lines follow)
+    if (table.columnCount() == 0) {
+        diagnostics.error({fileName, lineNumber}, "", "",
+                          "expected a line of column names, got a blank line");
+        diagnostics.throwIfErrors();
+    }
     if (table.columnCount() > limits.maxColumns)
         throw InputError(SourceLocation{fileName, lineNumber}, "", "",
                          std::to_string(table.columnCount()) + " columns, more than the limit of " +

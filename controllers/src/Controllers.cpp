@@ -9,14 +9,14 @@ namespace {
 
 std::shared_ptr<const AttributeTable> passiveAttributes() {
     auto t = AttributeTable::forRecord<PassiveControllerSpec>();
-    detail::addControllerAttributes<PassiveControllerSpec>(*t);
+    addControllerAttributes<PassiveControllerSpec>(*t);
     return t;
 }
 
 std::shared_ptr<const AttributeTable> pdAttributes() {
     using S = PDControllerSpec;
     auto t = AttributeTable::forRecord<S>();
-    detail::addControllerAttributes<S>(*t);
+    addControllerAttributes<S>(*t);
     t->real("kp", &S::kp)
         .unit("N*m/rad")
         .bounds(Bounds::closed(0, limits::kRotationalStiffness))
@@ -37,7 +37,7 @@ std::shared_ptr<const AttributeTable> pdAttributes() {
 std::shared_ptr<const AttributeTable> admittanceAttributes() {
     using S = AdmittanceControllerSpec;
     auto t = AttributeTable::forRecord<S>();
-    detail::addControllerAttributes<S>(*t);
+    addControllerAttributes<S>(*t);
     // below a milligram the virtual point's x'' = F/m outruns any integrator step; a huge mass
     // only divides (it holds the point where it starts)
     t->real("m", &S::m)

@@ -137,6 +137,12 @@ TEST(Table, ReadersRejectBinaryTextAndTakeAUtf8ByteOrderMarkOnPurpose) {
               "expected UTF-8 or ASCII");
     EXPECT_EQ(test::inputErrorOf([] { parseTable("t,f\n0,1e999\n", "x.csv"); }),
               "x.csv:2: error: column 'f': '1e999' is out of range (beyond a finite double)");
+    // a header of no column names (found by fuzzing: a vertical tab is a row of no numbers in a
+    // table of no columns, which kept no rows and said nothing)
+    EXPECT_EQ(test::inputErrorOf([] { parseTable("endheader\n\v\n\v\n", "x.sto"); }),
+              "x.sto:2: error: expected a line of column names, got a blank line");
+    EXPECT_EQ(test::inputErrorOf([] { parseTable("\n0\n", "x.csv"); }),
+              "x.csv:1: error: expected a line of column names, got a blank line");
     // what the writers write for a missing value reads back
     const Table nan = parseTable("t,f\n0,nan\n1,-inf\n", "x.csv");
     EXPECT_TRUE(std::isnan(nan.at(0, 1)));
