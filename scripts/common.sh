@@ -50,3 +50,22 @@ configure_and_build() {
     say "building with $JOBS jobs"
     cmake --build "$BUILD_DIR" -j "$JOBS"
 }
+
+# A sweep's summary.csv without the columns of run times (timing.*, wall_time_s), for comparing
+# two runs of one sweep; fields are split as CSV (a case id or a vector parameter,
+# "[80.0,200.0,200.0]", holds commas inside its quotes). mawk has no FPAT.
+strip_run_times() {
+    awk 'function split_csv(line, f,    n, i, c, q, field) {
+             n = 0; q = 0; field = ""
+             for (i = 1; i <= length(line); i++) {
+                 c = substr(line, i, 1)
+                 if (c == "\"") q = !q
+                 if (c == "," && !q) { f[++n] = field; field = "" } else field = field c
+             }
+             f[++n] = field
+             return n
+         }
+         { n = split_csv($0, f) }
+         NR == 1 { for (i = 1; i <= n; i++) keep[i] = (f[i] !~ /^timing\./ && f[i] != "wall_time_s") }
+         { line = ""; for (i = 1; i <= n; i++) if (keep[i]) line = line f[i] ","; print line }' "$1"
+}

@@ -159,7 +159,7 @@ std::string toNumber(const std::string& field, double& x) {
 
 }  // namespace
 
-Table parseTable(const std::string& text, const std::string& fileName) {
+Table parseTable(const std::string& text, const std::string& fileName, TableLines* lines) {
     const ReadLimits& limits = readLimits();
     Diagnostics diagnostics;
     const std::size_t begin = checkEncoding(text, fileName);
@@ -209,6 +209,7 @@ Table parseTable(const std::string& text, const std::string& fileName) {
         diagnostics.throwIfErrors();
     }
     Table table(split(line, !sto));
+    if (lines) lines->header = lineNumber;
     // (a table of no columns would hold no rows, whatever lines follow)
     if (table.columnCount() == 0) {
         diagnostics.error({fileName, lineNumber}, "", "",
@@ -245,7 +246,10 @@ Table parseTable(const std::string& text, const std::string& fileName) {
                     "column '" + table.columns()[c] + "': '" + fields[c] + "' " + why);
             }
         }
-        if (good) table.appendRow(row);
+        if (good) {
+            table.appendRow(row);
+            if (lines) lines->rows.push_back(lineNumber);
+        }
     }
     if (declaredRows >= 0 && !diagnostics.hasErrors() &&
         static_cast<std::size_t>(declaredRows) != table.rowCount()) {

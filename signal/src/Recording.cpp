@@ -21,29 +21,6 @@ bool endsWith(const std::string& s, const std::string& suffix) {
            s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-// the lines parseTable takes the header and each row from
-void locateRows(const std::string& text, const std::string& file, Recording& r) {
-    std::istringstream in(text);
-    std::string line;
-    int number = 0;
-    const bool sto = endsWith(file, ".sto") || endsWith(file, ".mot") ||
-                     text.find("\nendheader") != std::string::npos;
-    if (sto) {
-        while (std::getline(in, line)) {
-            ++number;
-            if (!line.empty() && line.back() == '\r') line.pop_back();
-            if (line == "endheader") break;
-        }
-    }
-    std::getline(in, line);
-    r.headerLine = ++number;
-    while (std::getline(in, line)) {
-        ++number;
-        if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-        r.rowLines.push_back(number);
-    }
-}
-
 struct MatCloser {
     void operator()(mat_t* m) const { Mat_Close(m); }
 };
@@ -201,8 +178,10 @@ Recording readRecording(const std::string& path) {
                                            "HANDEXO_MAX_DATA_BYTES", {}, "recording file");
     Recording r;
     r.file = path;
-    r.table = parseTable(text, path);
-    locateRows(text, path, r);
+    TableLines lines;
+    r.table = parseTable(text, path, &lines);
+    r.headerLine = lines.header;
+    r.rowLines = std::move(lines.rows);
     return r;
 }
 

@@ -56,7 +56,15 @@ void writeSto(const Table& table, const std::string& path);
 /// skipped. Numbers: decimal or exponent notation, and nan/inf as written; a number that
 /// overflows (1e999) is an error.
 Table readTable(const std::string& path);
-/// Reads table text; `fileName` is used in messages and to choose the format.
-Table parseTable(const std::string& text, const std::string& fileName);
+/// Where parseTable found a table's lines (1-based): its column names and each row it kept.
+struct TableLines {
+    int header = 0;
+    std::vector<int> rows;
+};
+
+/// Reads table text; `fileName` is used in messages and to choose the format. `lines`, when
+/// given, receives the line of the column names and of each row.
+Table parseTable(const std::string& text, const std::string& fileName,
+                 TableLines* lines = nullptr);
 
 }  // namespace handexo
