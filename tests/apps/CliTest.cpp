@@ -143,8 +143,8 @@ TEST(Cli, ValidateJsonListsEachComponentsOutputs) {
     EXPECT_EQ(arms, fdi["moment_arms"].size());
     for (const auto& [coordinate, arm] : fdi["moment_arms"].items())
         EXPECT_EQ(fdiOutputs.count("FDI_ulnar.moment_arm_" + coordinate), 1u) << coordinate;
-    for (const char* name : {"length", "lengthening_speed", "max_active_force", "passive_force",
-                             "tension"})
+    for (const char* name :
+         {"length", "lengthening_speed", "max_active_force", "passive_force", "tension"})
         EXPECT_EQ(fdiOutputs.count(std::string("FDI_ulnar.") + name), 1u) << name;
 }
 

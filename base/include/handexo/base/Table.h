@@ -64,7 +64,6 @@ struct TableLines {
 
 /// Reads table text; `fileName` is used in messages and to choose the format. `lines`, when
 /// given, receives the line of the column names and of each row.
-Table parseTable(const std::string& text, const std::string& fileName,
-                 TableLines* lines = nullptr);
+Table parseTable(const std::string& text, const std::string& fileName, TableLines* lines = nullptr);
 
 }  // namespace handexo
