@@ -16,6 +16,7 @@ handexo_add_library(NAME studies SIMBODY_PCH
         src/LoadSharingResult.cpp
         src/LoadSharingSettings.cpp
         src/LoadSharingSolverFactory.cpp
+        src/MotionPhases.cpp
         src/MotorWork.cpp
         src/ParametricStudy.cpp
         src/PrescribedCoordinate.cpp

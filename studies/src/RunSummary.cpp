@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "handexo/controllers/Controller.h"
+#include "handexo/studies/MotionPhases.h"
 #include "handexo/studies/StudySettings.h"
 
 namespace handexo {
@@ -45,17 +46,20 @@ nlohmann::json summarizeSamples(const RunSamples& in, double window, double thre
     }
     s["peak_ring_force_z_flexion"] = flexion;
     s["peak_ring_force_z_extension"] = extension;
-    // by phase of the motion: closing while the motion coordinate flexes, opening while it
-    // extends
-    double closing = 0, opening = 0;
+    // by phase of the motion (MotionPhases.h; no frame is after the stop when the run ends as
+    // the motion does)
+    const std::size_t stop = motionStop(in.motionSpeed);
+    double closing = 0, opening = 0, after = 0;
     for (std::size_t r = 0; r < in.ringForceZ.size(); ++r) {
         const double fz = in.ringForceZ[r];
         if (!std::isfinite(fz)) continue;
-        double& peak = in.motionSpeed[r] >= 0 ? closing : opening;
+        const std::string phase = motionPhaseOf(in.motionSpeed, r, stop);
+        double& peak = phase == "after_stop" ? after : phase == "closing" ? closing : opening;
         peak = std::max(peak, std::abs(fz));
     }
     s["peak_ring_force_z_closing"] = closing;
     s["peak_ring_force_z_opening"] = opening;
+    s["peak_ring_force_z_after_stop"] = after;
     // what the motor does while the finger closes: + drives flexion (assists), - resists
     double sum = 0;
     int n = 0;

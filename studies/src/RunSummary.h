@@ -27,7 +27,8 @@ struct RunSamples {
 double oscillationIndex(const std::vector<double>& time, const std::vector<double>& signal,
                         double window);
 
-/// peak_ring_force_z (and _flexion, _extension, _closing, _opening), mean_motor_torque_closing,
+/// peak_ring_force_z (and _flexion, _extension, and by phase of the motion _closing, _opening,
+/// _after_stop: MotionPhases.h), mean_motor_torque_closing,
 /// peak_motor_angle_deg, peak_motor_torque, oscillation_index, oscillating (index above
 /// `threshold`), frames.
 nlohmann::json summarizeSamples(const RunSamples& samples, double oscillationWindow,

@@ -65,4 +65,27 @@ TEST(SummarizeSamples, PeaksByPhaseOfTheMotion) {
     EXPECT_NEAR(s["peak_ring_force_z_opening"].get<double>(), 1.0, 1e-12);
     EXPECT_NEAR(s["peak_ring_force_z"].get<double>(), 3.0, 1e-12);
     EXPECT_NEAR(s["mean_motor_torque_closing"].get<double>(), 0.2, 1e-12);
+    // the motion moves up to the last frame: nothing after a stop
+    EXPECT_EQ(s["peak_ring_force_z_after_stop"].get<double>(), 0.0);
+}
+
+TEST(SummarizeSamples, ForceAfterTheMotionStopsIsItsOwnPhase) {
+    // closing 0..0.5 s, opening 0.5..1 s, at rest (speed exactly 0) from 1 s to 1.5 s; the force
+    // peaks at 1 closing, 0.5 opening and rings at 2 after the stop
+    RunSamples in;
+    for (int i = 0; i <= 150; ++i) {
+        const double t = i * 0.01;
+        in.time.push_back(t);
+        in.motionSpeed.push_back(i > 100 ? 0.0 : std::sin(2 * M_PI * t) + (i == 100 ? -1e-3 : 0));
+        in.ringForceZ.push_back(i <= 50    ? std::sin(2 * M_PI * t)
+                                : i <= 100 ? 0.5 * std::sin(2 * M_PI * t)
+                                           : 2 * std::sin(5 * M_PI * (t - 1)));
+        in.motorAngle.push_back(0);
+        in.motorTorque.push_back(0);
+    }
+    const auto s = summarizeSamples(in, 0.15, 0.1);
+    EXPECT_NEAR(s["peak_ring_force_z_closing"].get<double>(), 1.0, 1e-12);
+    EXPECT_NEAR(s["peak_ring_force_z_opening"].get<double>(), 0.5, 1e-12);
+    EXPECT_NEAR(s["peak_ring_force_z_after_stop"].get<double>(), 2.0, 1e-12);
+    EXPECT_NEAR(s["peak_ring_force_z"].get<double>(), 2.0, 1e-12);
 }
