@@ -39,6 +39,7 @@ handexo_add_library(NAME studies SIMBODY_PCH
         src/Sweep.cpp
         src/SweepPlan.cpp
         src/SweepSummary.cpp
+        src/TargetFit.cpp
         src/TensionFeedback.cpp
         src/Trajectory.cpp
         src/Tuning.cpp

@@ -37,6 +37,32 @@ TEST(CalibrateCommand, BadInputIsExitTwoWithTheReasonAndWritesNothing) {
     EXPECT_FALSE(fs::exists(out));
 }
 
+TEST(CalibrateCommand, TargetsInsteadOfASessionAreCheckedBeforeAnythingRuns) {
+    const auto dir = testScratch("handexo_cli_calibrate_target");
+    const std::string out = (dir / "out").string();
+    auto run = [&](const std::string& args) {
+        return runHandexo("calibrate " + modelFile("studies/paper_passive.xml") +
+                              " --fit motor.damping:0.01..1 --out " + out + " " + args,
+                          dir);
+    };
+    CommandResult r = run("--target peak_ring_force_z=abc");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("the value of 'peak_ring_force_z' is 'abc', expected a finite number"),
+              std::string::npos)
+        << r.err;
+    r = run("");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("give --session"), std::string::npos) << r.err;
+    r = run("--target peak_ring_force_z=1.4 --session " + kSession);
+    EXPECT_EQ(r.code, 2);
+    r = run("--target peak_ring_forse_z=1.4 --accuracy 0");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("'peak_ring_forse_z': the run's summary.json has no number of that name"),
+              std::string::npos)
+        << r.err;
+    EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(TuneCommand, BadInputIsExitTwoWithTheReasonAndWritesNothing) {
     const auto dir = testScratch("handexo_cli_tune");
     const std::string out = (dir / "out").string();
