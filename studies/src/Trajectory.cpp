@@ -6,17 +6,52 @@
 
 namespace handexo {
 
-RaisedCosineTrajectory::RaisedCosineTrajectory(double amplitude, double period, int cycles,
-                                               double offset, double start)
+PeriodicTrajectory::PeriodicTrajectory(const char* shape, double amplitude, double period,
+                                       int cycles, double offset, double start)
     : m_amplitude(amplitude), m_period(period), m_offset(offset), m_start(start), m_cycles(cycles) {
-    if (!(period > 0)) throw std::invalid_argument("raised cosine: period must be > 0 s");
-    if (cycles < 0) throw std::invalid_argument("raised cosine: cycles must be >= 0");
+    if (!(period > 0)) throw std::invalid_argument(std::string(shape) + ": period must be > 0 s");
+    if (cycles < 0) throw std::invalid_argument(std::string(shape) + ": cycles must be >= 0");
 }
 
-bool RaisedCosineTrajectory::active(double t) const {
+bool PeriodicTrajectory::active(double t) const {
     return t >= m_start && (m_cycles == 0 || t <= m_start + m_cycles * m_period);
 }
 
+PeriodicTrajectory::Phase PeriodicTrajectory::phase(double t) const {
+    const double x = t - m_start;
+    double k = std::max(0.0, std::floor(x / m_period));
+    if (m_cycles > 0) k = std::min(k, double(m_cycles - 1));  // the last end is its cycle's
+    const double inCycle = std::clamp(x - k * m_period, 0.0, m_period);
+    Phase p;
+    p.cycle = int(k);
+    p.half = inCycle <= 0.5 * m_period ? 0 : 1;
+    p.tau = p.half == 0 ? inCycle : m_period - inCycle;
+    return p;
+}
+
+double PeriodicTrajectory::value(double t) const {
+    if (!active(t)) return m_offset;
+    return m_offset + m_amplitude * rise(phase(t).tau).q;
+}
+
+double PeriodicTrajectory::velocity(double t) const {
+    if (!active(t)) return 0;
+    const Phase p = phase(t);
+    // the opening runs the rise backwards: d/dt r(T - t) = -r'
+    return (p.half == 0 ? 1 : -1) * m_amplitude * rise(p.tau).dq;
+}
+
+double PeriodicTrajectory::acceleration(double t) const {
+    if (!active(t)) return 0;
+    return m_amplitude * rise(phase(t).tau).ddq;
+}
+
+RaisedCosineTrajectory::RaisedCosineTrajectory(double amplitude, double period, int cycles,
+                                               double offset, double start)
+    : PeriodicTrajectory("raised cosine", amplitude, period, cycles, offset, start) {}
+
+// the closed form over the whole cycles, exactly as before PeriodicTrajectory: the paper's runs
+// must not change by a bit
 double RaisedCosineTrajectory::value(double t) const {
     if (!active(t)) return m_offset;
     return m_offset + 0.5 * m_amplitude * (1 - std::cos(2 * M_PI * (t - m_start) / m_period));
@@ -32,6 +67,53 @@ double RaisedCosineTrajectory::acceleration(double t) const {
     if (!active(t)) return 0;
     const double w = 2 * M_PI / m_period;
     return 0.5 * m_amplitude * w * w * std::cos(w * (t - m_start));
+}
+
+PeriodicTrajectory::Rise RaisedCosineTrajectory::rise(double tau) const {
+    const double w = 2 * M_PI / m_period;
+    return {0.5 * (1 - std::cos(w * tau)), 0.5 * w * std::sin(w * tau),
+            0.5 * w * w * std::cos(w * tau)};
+}
+
+MinimumJerkTrajectory::MinimumJerkTrajectory(double amplitude, double period, int cycles,
+                                             double offset, double start)
+    : PeriodicTrajectory("minimum jerk", amplitude, period, cycles, offset, start) {}
+
+PeriodicTrajectory::Rise MinimumJerkTrajectory::rise(double tau) const {
+    const double h = 0.5 * m_period, s = tau / h;
+    // 10 s^3 - 15 s^4 + 6 s^5, its derivatives 30 s^2 (1 - s)^2 and 60 s (1 - s)(1 - 2 s) per h
+    return {s * s * s * (10 + s * (-15 + 6 * s)), 30 * s * s * (1 - s) * (1 - s) / h,
+            60 * s * (1 - s) * (1 - 2 * s) / (h * h)};
+}
+
+ConstantSpeedTrajectory::ConstantSpeedTrajectory(double amplitude, double period, double blend,
+                                                 int cycles, double offset, double start)
+    : PeriodicTrajectory("constant speed", amplitude, period, cycles, offset, start),
+      m_blend(blend) {
+    if (!(blend > 0 && blend <= 0.25 * period))
+        throw std::invalid_argument(
+            "constant speed: the blend time must be > 0 s and at most "
+            "a quarter of the period");
+}
+
+PeriodicTrajectory::Rise ConstantSpeedTrajectory::rise(double tau) const {
+    const double h = 0.5 * m_period, b = m_blend, v = 1 / (h - b);  // v: the cruise, per s
+    // the rise is odd about its middle, r(h - tau) = 1 - r(tau): the deceleration mirrors the
+    // acceleration
+    const bool second = tau > 0.5 * h;
+    const double x = second ? h - tau : tau;
+    Rise r;
+    if (x < b) {
+        // acceleration (v / b)(1 - cos(w x)), w = 2 pi / b, from rest at x = 0;
+        // 1 - cos = 2 sin^2(w x / 2) keeps the small values accurate
+        const double w = 2 * M_PI / b, sh = std::sin(0.5 * w * x);
+        r = {v / b * (0.5 * x * x - 2 * sh * sh / (w * w)), v / b * (x - std::sin(w * x) / w),
+             v / b * 2 * sh * sh};
+    } else {
+        r = {v * (x - 0.5 * b), v, 0};  // the blend covered v b / 2
+    }
+    if (second) r = {1 - r.q, r.dq, -r.ddq};
+    return r;
 }
 
 SplineTrajectory::SplineTrajectory(std::vector<double> times, std::vector<double> values)
