@@ -48,13 +48,15 @@ std::shared_ptr<const AttributeTable> PrescribedCoordinate::attributes() {
     auto t = AttributeTable::forRecord<S>();
     t->text("coordinate", &S::coordinate).required().doc("coordinate to prescribe (a pin's)");
     t->text("shape", &S::shape)
-        .choices({"constant", "raised_cosine", "file"})
-        .doc("constant, raised_cosine (closing-opening cycles) or file (spline through a table)");
+        .choices({"constant", "raised_cosine", "minimum_jerk", "constant_speed", "file"})
+        .doc(
+            "constant, a closing-opening cycle (raised_cosine, minimum_jerk or constant_speed) "
+            "or file (spline through a table)");
     const Bounds angles = Bounds::within(limits::kAngle);
     t->angle("offset", &S::offset)
         .bounds(angles)
-        .doc("constant value, or the base of the raised cosine");
-    t->angle("amplitude", &S::amplitude).bounds(angles).doc("rise of the raised cosine");
+        .doc("constant value, or the base of the closing-opening cycles");
+    t->angle("amplitude", &S::amplitude).bounds(angles).doc("rise of the closing-opening cycles");
     t->real("period", &S::period)
         .unit("s")
         .bounds(Bounds::positiveUpTo(limits::kTime))
@@ -66,6 +68,12 @@ std::shared_ptr<const AttributeTable> PrescribedCoordinate::attributes() {
         .unit("s")
         .bounds(Bounds::within(limits::kTime))
         .doc("time the first cycle starts");
+    t->real("blend_time", &S::blend_time)
+        .unit("s")
+        .bounds(Bounds::positiveUpTo(limits::kTime))
+        .doc(
+            "constant_speed: time the speed takes to change at each end of the closing and of "
+            "the opening (raised-cosine acceleration pulse); at most a quarter of the period");
     t->text("file", &S::file).doc("CSV or .sto table for shape=\"file\" (relative to this file)");
     t->text("column", &S::column).doc("table column (default: the coordinate's name)");
     t->boolean("in_degrees", &S::in_degrees).doc("the table's angles are in degrees");
@@ -75,6 +83,11 @@ std::shared_ptr<const AttributeTable> PrescribedCoordinate::attributes() {
 void PrescribedCoordinate::validate(Diagnostics& diagnostics) const {
     if (spec().shape == "file" && spec().file.empty())
         error(diagnostics, "shape=\"file\" needs a file");
+    if (spec().shape == "constant_speed" &&
+        !(spec().blend_time > 0 && spec().blend_time <= 0.25 * spec().period))
+        error(diagnostics, "blend_time = " + formatNumber(spec().blend_time) +
+                               " s must be > 0 and at most a quarter of the period (" +
+                               formatNumber(0.25 * spec().period) + " s)");
 }
 
 void PrescribedCoordinate::connect(ConnectContext& context) {
@@ -103,6 +116,16 @@ void PrescribedCoordinate::connect(ConnectContext& context) {
                                                                 s.offset, s.start_time);
         m_begin = s.start_time;
         m_end = s.start_time + s.period;  // the cycles repeat the first
+    } else if (s.shape == "minimum_jerk") {
+        m_trajectory = std::make_shared<MinimumJerkTrajectory>(s.amplitude, s.period, s.cycles,
+                                                               s.offset, s.start_time);
+        m_begin = s.start_time;
+        m_end = s.start_time + s.period;
+    } else if (s.shape == "constant_speed") {
+        m_trajectory = std::make_shared<ConstantSpeedTrajectory>(
+            s.amplitude, s.period, s.blend_time, s.cycles, s.offset, s.start_time);
+        m_begin = s.start_time;
+        m_end = s.start_time + s.period;
     } else {
         namespace fs = std::filesystem;
         fs::path path(s.file);

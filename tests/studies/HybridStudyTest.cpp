@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "StudyTestUtil.h"
@@ -84,6 +85,30 @@ TEST(HybridStudy, PrescribedCoordinateFollowsTheRaisedCosineExactly) {
         EXPECT_NEAR(q[i], A / 2 * (1 - std::cos(w * t[i])), 1e-12) << t[i];
         EXPECT_NEAR(u[i], A / 2 * w * std::sin(w * t[i]), 1e-12) << t[i];
     }
+}
+
+TEST(HybridStudy, MinimumJerkMotionReachesTheAmplitudeAndStopsAtRest) {
+    const auto r = test::allTypes();
+    ModelSpec spec =
+        readModelFile(std::string(HANDEXO_MODELS_DIR) + "/studies/paper_passive.xml", r);
+    setAttribute(r, *spec.upd("mcp_motion"), "shape", "minimum_jerk");
+    Model model(spec, r);
+    const StudyRun run = HybridStudy(model).run(model.initialState());
+    const auto& t = run.table.column("time");
+    const auto& q = run.table.column("mcp_flexion");
+    const auto& u = run.table.column("mcp_flexion_speed");
+    const double A = 25 * M_PI / 180, h = 0.75;
+    for (std::size_t i = 0; i < t.size(); i += 23) {
+        // the closing's quintic, mirrored for the opening
+        const double s = (t[i] <= h ? t[i] : 1.5 - t[i]) / h;
+        EXPECT_NEAR(q[i], A * s * s * s * (10 - 15 * s + 6 * s * s), 1e-12) << t[i];
+        EXPECT_NEAR(std::abs(u[i]), A * 30 * s * s * (1 - s) * (1 - s) / h, 1e-12) << t[i];
+    }
+    EXPECT_NEAR(*std::max_element(q.begin(), q.end()), A, 1e-12);
+    EXPECT_NEAR(q.back(), 0, 1e-12);
+    EXPECT_NEAR(u.back(), 0, 1e-12);
+    // the finger moved the exoskeleton
+    EXPECT_GT(run.summary["peak_motor_angle_deg"].get<double>(), 1);
 }
 
 TEST(HybridStudy, MusclesBalanceTheIdTorquesAndTheFingerDrivesTheExoskeleton) {

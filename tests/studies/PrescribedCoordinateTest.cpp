@@ -110,9 +110,8 @@ TEST(PrescribedCoordinate, OneMotionPerCoordinateAndWithinItsRangeAndSpeed) {
     const auto r = test::allTypes();
     const auto errorOf = [&](const std::string& elements) {
         return test::inputErrorOf([&] {
-            Model model(readModelString(test::modelXml(std::string(kPendulum) + elements), r,
-                                        "s.xml"),
-                        r);
+            Model model(
+                readModelString(test::modelXml(std::string(kPendulum) + elements), r, "s.xml"), r);
         });
     };
     EXPECT_EQ(errorOf("<PrescribedCoordinate name=\"a\" coordinate=\"swing\"/>\n"
@@ -129,4 +128,61 @@ TEST(PrescribedCoordinate, OneMotionPerCoordinateAndWithinItsRangeAndSpeed) {
                       "shape=\"raised_cosine\" amplitude_deg=\"90\" period=\"1e-6\"/>")
                   .find("the trajectory's speed reaches"),
               std::string::npos);
+}
+
+TEST(PrescribedCoordinate, BuildsEachClosingOpeningShape) {
+    const auto r = test::allTypes();
+    const double A = 30 * M_PI / 180, q0 = -10 * M_PI / 180;
+    for (const std::string shape : {"raised_cosine", "minimum_jerk", "constant_speed"}) {
+        const std::string xml =
+            test::modelXml(std::string(kPendulum) +
+                           "<PrescribedCoordinate name=\"drive\" coordinate=\"swing\" "
+                           "shape=\"" +
+                           shape +
+                           "\" amplitude_deg=\"30\" offset_deg=\"-10\" period=\"1.2\" cycles=\"2\" "
+                           "start_time=\"0.1\" blend_time=\"0.25\"/>");
+        Model model(readModelString(xml, r), r);
+        const auto* q = dynamic_cast<const PeriodicTrajectory*>(
+            &model.findComponentAs<PrescribedCoordinate>("drive")->trajectory());
+        ASSERT_NE(q, nullptr) << shape;
+        EXPECT_EQ(q->cycles(), 2) << shape;
+        EXPECT_NEAR(q->value(0.1), q0, 1e-14) << shape;
+        EXPECT_NEAR(q->value(0.1 + 0.6), q0 + A, 1e-14) << shape;
+        EXPECT_NEAR(q->value(0.1 + 1.2 + 0.6), q0 + A, 1e-14) << shape;
+        EXPECT_EQ(q->value(0.1 + 2.4 + 0.01), q0) << shape;
+        const bool isShape =
+            shape == "raised_cosine"  ? dynamic_cast<const RaisedCosineTrajectory*>(q) != nullptr
+            : shape == "minimum_jerk" ? dynamic_cast<const MinimumJerkTrajectory*>(q) != nullptr
+                                      : dynamic_cast<const ConstantSpeedTrajectory*>(q) != nullptr;
+        EXPECT_TRUE(isShape) << shape;
+        if (const auto* cs = dynamic_cast<const ConstantSpeedTrajectory*>(q)) {
+            EXPECT_EQ(cs->blend(), 0.25);
+            EXPECT_NEAR(cs->cruiseSpeed(), A / (0.6 - 0.25), 1e-14);
+        }
+    }
+}
+
+TEST(PrescribedCoordinate, RejectsABlendTimeBeyondAQuarterPeriod) {
+    const auto r = test::allTypes();
+    const auto errorOf = [&](const std::string& attributes) {
+        return test::inputErrorOf([&] {
+            Model model(readModelString(
+                            test::modelXml(std::string(kPendulum) +
+                                           "<PrescribedCoordinate name=\"a\" coordinate=\"swing\" "
+                                           "amplitude_deg=\"20\" period=\"1.5\" " +
+                                           attributes + "/>"),
+                            r, "s.xml"),
+                        r);
+        });
+    };
+    EXPECT_EQ(errorOf("shape=\"constant_speed\" blend_time=\"0.4\""),
+              "s.xml:5: error: PrescribedCoordinate 'a': blend_time = 0.4 s must be > 0 and at "
+              "most a quarter of the period (0.375 s)");
+    EXPECT_EQ(errorOf("shape=\"constant_speed\" blend_time=\"0.375\""), "");
+    // the attribute's own bounds
+    const std::string zero = errorOf("shape=\"constant_speed\" blend_time=\"0\"");
+    EXPECT_EQ(zero.rfind("s.xml:5: error:", 0), 0u) << zero;
+    EXPECT_NE(zero.find("blend_time"), std::string::npos) << zero;
+    // only constant_speed blends
+    EXPECT_EQ(errorOf("shape=\"minimum_jerk\" blend_time=\"0.4\""), "");
 }
