@@ -1,6 +1,7 @@
 #include "handexo/controllers/ControlLaw.h"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace handexo {
 
@@ -46,6 +47,23 @@ double RingKinematics::motorAngleClosestTo(const V& x, double near) const {
     return theta;
 }
 
+double RingKinematics::radius() const {
+    const V r0 = sub(ring, centre);
+    const V radial = sub(r0, scale(axis, dot(axis, r0)));
+    return std::sqrt(dot(radial, radial));
+}
+
+V RingKinematics::tangentAt(double theta) const {
+    // d ringAt / d theta = ratio (-radial sin(phi) + (axis x radial) cos(phi)), of length
+    // |ratio| rho: its unit vector
+    const V r0 = sub(ring, centre);
+    const V radial = sub(r0, scale(axis, dot(axis, r0)));
+    const double rho = std::sqrt(dot(radial, radial));
+    const double phi = ratio * theta, sense = ratio > 0 ? 1.0 : -1.0;
+    return scale(add(scale(radial, -std::sin(phi)), scale(cross(axis, radial), std::cos(phi))),
+                 sense / rho);
+}
+
 ControlOutputs PDLaw::calcOutputs(const ControlInputs& in, const RingKinematics&, const double* p,
                                   const double*) const {
     const double kp = p[0], kd = p[1], target = p[2];
@@ -70,8 +88,8 @@ std::vector<LawState> AdmittanceLaw::states() const {
     return s;
 }
 
-void AdmittanceLaw::calcStateDerivatives(const ControlInputs& in, const double* p, const double* x,
-                                         double* xDot) const {
+void AdmittanceLaw::calcStateDerivatives(const ControlInputs& in, const RingKinematics&,
+                                         const double* p, const double* x, double* xDot) const {
     const double m = p[0], c = p[1];
     for (int i = 0; i < 3; ++i) {
         xDot[i] = x[3 + i];
@@ -79,7 +97,8 @@ void AdmittanceLaw::calcStateDerivatives(const ControlInputs& in, const double* 
     }
 }
 
-void AdmittanceLaw::step(const ControlInputs& in, const double* p, double dt, double* x) const {
+void AdmittanceLaw::step(const ControlInputs& in, const RingKinematics&, const double* p, double dt,
+                         double* x) const {
     const double m = p[0], c = p[1];
     for (int i = 0; i < 3; ++i) {
         x[3 + i] = (x[3 + i] + dt * in.force[i] / m) / (1 + dt * c / m);
@@ -92,6 +111,47 @@ ControlOutputs AdmittanceLaw::calcOutputs(const ControlInputs& in, const RingKin
     const double kp = p[2], kd = p[3];
     const double desired = k.motorAngleClosestTo({x[0], x[1], x[2]}, in.motorAngle);
     return {kp * (desired - in.motorAngle) - kd * in.motorSpeed, desired};
+}
+
+namespace {
+// F . t / (rho |ratio|): m s'' + c s' = F . t divided through by ds / d theta_v = rho |ratio|
+double pathForce(const ControlInputs& in, const RingKinematics& k, double angle) {
+    return dot(in.force, k.tangentAt(angle)) / (k.radius() * std::abs(k.ratio));
+}
+}  // namespace
+
+std::vector<LawState> RingAdmittanceLaw::states() const {
+    return {{"path_angle", "rad", "virtual point's motor angle on the ring's path"},
+            {"path_speed", "rad/s", "virtual point's motor speed on the ring's path"}};
+}
+
+std::vector<double> RingAdmittanceLaw::initialStates(const RingKinematics& k,
+                                                     const ControlInputs& in, const double*) const {
+    if (!(k.radius() > 0))
+        throw std::domain_error(
+            "RingAdmittanceLaw: the ring centre lies on its gear's axis, so it has no path");
+    return {in.motorAngle, 0};  // at rest where the ring is
+}
+
+void RingAdmittanceLaw::calcStateDerivatives(const ControlInputs& in, const RingKinematics& k,
+                                             const double* p, const double* x, double* xDot) const {
+    // m s'' + c s' = F . t with s = rho |ratio| theta_v
+    const double m = p[0], c = p[1];
+    xDot[0] = x[1];
+    xDot[1] = (pathForce(in, k, x[0]) - c * x[1]) / m;
+}
+
+void RingAdmittanceLaw::step(const ControlInputs& in, const RingKinematics& k, const double* p,
+                             double dt, double* x) const {
+    const double m = p[0], c = p[1];
+    x[1] = (x[1] + dt * pathForce(in, k, x[0]) / m) / (1 + dt * c / m);
+    x[0] += dt * x[1];
+}
+
+ControlOutputs RingAdmittanceLaw::calcOutputs(const ControlInputs& in, const RingKinematics&,
+                                              const double* p, const double* x) const {
+    const double kp = p[2], kd = p[3];
+    return {kp * (x[0] - in.motorAngle) - kd * in.motorSpeed, x[0]};
 }
 
 }  // namespace handexo

@@ -120,8 +120,9 @@ void ControllerImpl::realizeAcceleration(const State& state) const {
     // continuous mode: the law's states are integrated with the system (the reading has its
     // bias but no noise: noise is defined per sample)
     const ControlInputs in = calcInputs(state, toSimTK(m_cell.calcReadingWithoutNoise(state)));
+    const RingKinematics kin = unpack(getDiscrete<Vector>(m_forces, state, m_kinematicsIndex));
     Vector& zDot = m_forces.updZDot(state);
-    law.calcStateDerivatives(in, getParameters(state).data(), states(state), &zDot[m_zIndex]);
+    law.calcStateDerivatives(in, kin, getParameters(state).data(), states(state), &zDot[m_zIndex]);
 }
 
 void ControllerImpl::initialize(State& state, const RingKinematics& kinematics) const {
@@ -159,7 +160,7 @@ void ControllerImpl::sample(State& state) const {
     const RingKinematics kin = unpack(getDiscrete<Vector>(m_forces, state, m_kinematicsIndex));
     const Parameters p = getParameters(state);
     Vector& x = updDiscrete<Vector>(m_forces, state, m_sampledStateIndex);
-    if (x.size() > 0) law.step(in, p.data(), period, &x[0]);
+    if (x.size() > 0) law.step(in, kin, p.data(), period, &x[0]);
     const ControlOutputs out = law.calcOutputs(in, kin, p.data(), dataOf(x));
     updDiscrete<SimTK::Vec2>(m_forces, state, m_heldIndex) =
         SimTK::Vec2(out.torque, out.desiredAngle);

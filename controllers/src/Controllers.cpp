@@ -34,8 +34,9 @@ std::shared_ptr<const AttributeTable> pdAttributes() {
     return t;
 }
 
+// AdmittanceController's and RingAdmittanceController's: the same parameters
+template <class S>
 std::shared_ptr<const AttributeTable> admittanceAttributes() {
-    using S = AdmittanceControllerSpec;
     auto t = AttributeTable::forRecord<S>();
     addControllerAttributes<S>(*t);
     // below a milligram the virtual point's x'' = F/m outruns any integrator step; a huge mass
@@ -71,8 +72,11 @@ void registerControllerTypes(Registry& r) {
     r.add<PDControllerSpec, PDController>("PD law towards a given motor angle (eq. 1)",
                                           pdAttributes(), PDController::outputs());
     r.add<AdmittanceControllerSpec, AdmittanceController>(
-        "virtual mass driven by the ring force, IK, then eq. 1", admittanceAttributes(),
-        AdmittanceController::outputs());
+        "virtual mass driven by the ring force, IK, then eq. 1",
+        admittanceAttributes<AdmittanceControllerSpec>(), AdmittanceController::outputs());
+    r.add<RingAdmittanceControllerSpec, RingAdmittanceController>(
+        "virtual mass on the ring's path driven by the tangential ring force, then eq. 1",
+        admittanceAttributes<RingAdmittanceControllerSpec>(), RingAdmittanceController::outputs());
 }
 
 }  // namespace handexo

@@ -13,9 +13,10 @@ using namespace handexo;
 
 TEST(StudyTypes, RegistersEveryLibrarysTypes) {
     const auto r = test::allTypes();
-    for (const char* tag : {"Body", "PinJoint", "HillMuscle", "GearTrain", "RingBushing", "Motor",
-                            "LoadCell", "PassiveController", "AdmittanceController", "Study",
-                            "LoadSharing", "PrescribedCoordinate", "CoordinateSpringDamper"})
+    for (const char* tag :
+         {"Body", "PinJoint", "HillMuscle", "GearTrain", "RingBushing", "Motor", "LoadCell",
+          "PassiveController", "AdmittanceController", "RingAdmittanceController", "Study",
+          "LoadSharing", "PrescribedCoordinate", "CoordinateSpringDamper"})
         EXPECT_NE(r.find(tag), nullptr) << tag;
 }
 

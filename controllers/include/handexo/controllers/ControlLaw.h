@@ -22,6 +22,11 @@ struct RingKinematics {
     std::array<double, 3> ringAt(double theta) const;
     /// The motor angle that puts the ring centre closest to `x` (rad), unwrapped near `near`.
     double motorAngleClosestTo(const std::array<double, 3>& x, double near) const;
+    /// Radius of the ring centre's circle (its distance from the axis), m.
+    double radius() const;
+    /// Unit tangent of the circle at ringAt(theta), pointing the way the ring centre moves as the
+    /// motor angle increases (d ringAt / d theta = radius() * |ratio| * tangentAt(theta)).
+    std::array<double, 3> tangentAt(double theta) const;
 };
 
 /// The most numbers a law may read from model outputs (a Vec3 output counts three).
@@ -73,10 +78,11 @@ public:
         return {};
     }
     /// Continuous mode: time derivative of the internal states.
-    virtual void calcStateDerivatives(const ControlInputs&, const double* p, const double* x,
-                                      double* xDot) const {}
+    virtual void calcStateDerivatives(const ControlInputs&, const RingKinematics&, const double* p,
+                                      const double* x, double* xDot) const {}
     /// Sampled mode: advances the internal states over one sample period dt (s).
-    virtual void step(const ControlInputs&, const double* p, double dt, double* x) const {}
+    virtual void step(const ControlInputs&, const RingKinematics&, const double* p, double dt,
+                      double* x) const {}
     /// The command at the inputs and internal states.
     virtual ControlOutputs calcOutputs(const ControlInputs&, const RingKinematics&, const double* p,
                                        const double* x) const = 0;
@@ -119,9 +125,39 @@ public:
     std::vector<LawState> states() const override;
     std::vector<double> initialStates(const RingKinematics& k, const ControlInputs& in,
                                       const double* p) const override;
-    void calcStateDerivatives(const ControlInputs& in, const double* p, const double* x,
-                              double* xDot) const override;
-    void step(const ControlInputs& in, const double* p, double dt, double* x) const override;
+    void calcStateDerivatives(const ControlInputs& in, const RingKinematics& k, const double* p,
+                              const double* x, double* xDot) const override;
+    void step(const ControlInputs& in, const RingKinematics& k, const double* p, double dt,
+              double* x) const override;
+    ControlOutputs calcOutputs(const ControlInputs& in, const RingKinematics& k, const double* p,
+                               const double* x) const override;
+};
+
+/// The admittance controller with its virtual point on the ring's path (1-DOF). The paper
+/// (section 2.2) gives "a virtual end-effector mass" in task space driven by the interaction
+/// force, followed by inverse kinematics; whether that mass moves freely in 3D (AdmittanceLaw)
+/// or along the only path the ring centre can follow is not stated. Here it moves on the circle
+/// the ring centre moves on, ringAt(theta_v), driven by the force's component along the circle's
+/// unit tangent t at theta_v (tangentAt, the way theta_v increases): with rho = radius() and
+/// arc length s = rho |ratio| theta_v, m s'' + c s' = F . t. Inverse kinematics is then exact:
+/// theta_d = theta_v, and eq. 1 turns it into a torque. The force's components off the tangent
+/// (along the radius and the axis, which the exoskeleton cannot follow) are ignored, where the 3D
+/// point drifts off the circle with them. States: theta_v (rad, the virtual point's motor angle),
+/// theta_v' (rad/s); at rest at the current motor angle at the start. Parameters as
+/// AdmittanceLaw: m (kg), c (N*s/m), kp (N*m/rad), kd (N*m*s/rad). Sampled mode integrates
+/// semi-implicitly as AdmittanceLaw does (damping implicit, then the angle with the new speed).
+/// A ring centre on the gear's axis (rho = 0) has no path: initialStates throws.
+class RingAdmittanceLaw : public ControlLaw {
+public:
+    std::vector<std::string> parameterNames() const override { return {"m", "c", "kp", "kd"}; }
+    /// path_angle (rad), path_speed (rad/s).
+    std::vector<LawState> states() const override;
+    std::vector<double> initialStates(const RingKinematics& k, const ControlInputs& in,
+                                      const double* p) const override;
+    void calcStateDerivatives(const ControlInputs& in, const RingKinematics& k, const double* p,
+                              const double* x, double* xDot) const override;
+    void step(const ControlInputs& in, const RingKinematics& k, const double* p, double dt,
+              double* x) const override;
     ControlOutputs calcOutputs(const ControlInputs& in, const RingKinematics& k, const double* p,
                                const double* x) const override;
 };

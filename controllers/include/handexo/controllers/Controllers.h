@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The three controllers of the paper (section 2.2-2.3) and their registration.
+/// The controllers of the paper (section 2.2-2.3), an admittance variant, and their registration.
 
 #include "handexo/controllers/Controller.h"
 
@@ -33,7 +33,19 @@ struct AdmittanceControllerSpec : SpecOf<AdmittanceControllerSpec>, ControllerFi
 };
 using AdmittanceController = ControllerOf<AdmittanceControllerSpec, AdmittanceLaw>;
 
-/// PassiveController, PDController, AdmittanceController.
+/// The admittance controller with the virtual mass on the ring's path, driven by the tangential
+/// ring force (RingAdmittanceLaw: the paper does not say whether its virtual mass moves in 3D or
+/// along the path); the same parameters as AdmittanceController.
+struct RingAdmittanceControllerSpec : SpecOf<RingAdmittanceControllerSpec>, ControllerFields {
+    static constexpr const char* kTypeName = "RingAdmittanceController";
+    double m = 0.01;  ///< virtual mass, kg
+    double c = 0.01;  ///< virtual damping, N*s/m
+    double kp = 1;    ///< N*m/rad
+    double kd = 0;    ///< N*m*s/rad
+};
+using RingAdmittanceController = ControllerOf<RingAdmittanceControllerSpec, RingAdmittanceLaw>;
+
+/// PassiveController, PDController, AdmittanceController, RingAdmittanceController.
 void registerControllerTypes(Registry& registry);
 
 }  // namespace handexo
