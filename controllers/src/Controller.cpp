@@ -152,6 +152,11 @@ std::shared_ptr<const OutputTable> Controller::outputsFor(const ControlLaw& law)
     t->add<Controller>("torque", "N*m", OutputStage::Velocity,
                        "the law's torque command, before the motor's limit",
                        [](const H& h, const S& s) { return h.calcReport(s).torque; });
+    if (law.readsForce())
+        t->add<Controller>("force_used", "N", OutputStage::Velocity,
+                           "the ring force the law acts on (force_cutoff's filter and the delay "
+                           "applied), ground; sampled, at the last sample",
+                           [](const H& h, const S& s) { return h.calcReport(s).force; });
     const std::vector<LawState> states = law.states();
     for (std::size_t i = 0; i < states.size(); ++i)
         t->add<Controller>(states[i].name, states[i].unit, OutputStage::Velocity, states[i].doc,

@@ -34,6 +34,14 @@ RingKinematics unpack(const Vector& v) {
 const double* dataOf(const Vector& v) {
     return v.size() ? &v[0] : nullptr;
 }
+// the sampled loop's held command and the force its law acted on
+using Held = SimTK::Vec<5>;
+Held held(const ControlOutputs& out, const ControlInputs& in) {
+    return Held(out.torque, out.desiredAngle, in.force[0], in.force[1], in.force[2]);
+}
+SimTK::Vec3 zVec3(const SimTK::Vector& z, SimTK::ZIndex i) {
+    return SimTK::Vec3(z[i], z[i + 1], z[i + 2]);
+}
 }  // namespace
 
 ControllerImpl::ControllerImpl(const SimTK::GeneralForceSubsystem& forces,
@@ -46,7 +54,8 @@ ControllerImpl::ControllerImpl(const SimTK::GeneralForceSubsystem& forces,
       m_motorBody(motor.body),
       m_motorQ(motor.qInMobilizer),
       m_parameters(std::move(parameters)),
-      m_stateCount(int(controller.law().states().size())) {
+      m_stateCount(int(controller.law().states().size())),
+      m_filtered(controller.law().readsForce() && controller.fields().force_cutoff > 0) {
     if (m_parameters.size() > std::size_t(ControlLaw::kMaxParameters))
         throw std::logic_error(controller.typeName() + ": a law may have at most " +
                                std::to_string(ControlLaw::kMaxParameters) + " parameters");
@@ -68,11 +77,14 @@ void ControllerImpl::realizeTopology(State& state) const {
     const int n = m_stateCount;
     if (m_controller.isSampled()) {
         m_sampledStateIndex = allocateDiscrete(m_forces, state, Stage::Dynamics, Vector(n, 0.0));
-        m_heldIndex = allocateDiscrete(m_forces, state, Stage::Dynamics, SimTK::Vec2(0));
+        m_heldIndex = allocateDiscrete(m_forces, state, Stage::Dynamics, Held(0));
         m_bufferIndex = allocateDiscrete(m_forces, state, Stage::Dynamics,
                                          Vector(3 * (delaySamples() + 1), 0.0));
-    } else if (n > 0) {
-        m_zIndex = m_forces.allocateZ(state, Vector(n, 0.0));
+        if (m_filtered)
+            m_filteredIndex = allocateDiscrete(m_forces, state, Stage::Dynamics, SimTK::Vec3(0));
+    } else {
+        if (n > 0) m_zIndex = m_forces.allocateZ(state, Vector(n, 0.0));
+        if (m_filtered) m_filterZIndex = m_forces.allocateZ(state, Vector(3, 0.0));
     }
 }
 
@@ -100,28 +112,42 @@ ControlInputs ControllerImpl::calcInputs(const State& state,
 }
 
 double ControllerImpl::calcCommandedTorque(const State& state) const {
-    if (m_controller.isSampled()) return getDiscrete<SimTK::Vec2>(m_forces, state, m_heldIndex)[0];
+    if (m_controller.isSampled()) return getDiscrete<Held>(m_forces, state, m_heldIndex)[0];
     return calcContinuousOutputs(state).torque;
+}
+
+ControlInputs ControllerImpl::calcContinuousInputs(const State& state) const {
+    // a law that ignores the ring force does not read the load cell; a filtered one reads its
+    // filter's state (the reading has its bias but no noise: noise is defined per sample)
+    if (m_filtered) return calcInputs(state, zVec3(m_forces.getZ(state), m_filterZIndex));
+    const SimTK::Vec3 reading = m_controller.law().readsForce()
+                                    ? toSimTK(m_cell.calcReadingWithoutNoise(state))
+                                    : SimTK::Vec3(0);
+    return calcInputs(state, reading);
 }
 
 ControlOutputs ControllerImpl::calcContinuousOutputs(const State& state) const {
     const ControlLaw& law = m_controller.law();
-    // a law that ignores the ring force does not read the load cell
-    const SimTK::Vec3 reading =
-        law.readsForce() ? toSimTK(m_cell.calcReadingWithoutNoise(state)) : SimTK::Vec3(0);
-    const ControlInputs in = calcInputs(state, reading);
+    const ControlInputs in = calcContinuousInputs(state);
     const RingKinematics kin = unpack(getDiscrete<Vector>(m_forces, state, m_kinematicsIndex));
     return law.calcOutputs(in, kin, getParameters(state).data(), states(state));
 }
 
 void ControllerImpl::realizeAcceleration(const State& state) const {
     const ControlLaw& law = m_controller.law();
-    if (m_controller.isSampled() || m_stateCount == 0) return;
-    // continuous mode: the law's states are integrated with the system (the reading has its
-    // bias but no noise: noise is defined per sample)
-    const ControlInputs in = calcInputs(state, toSimTK(m_cell.calcReadingWithoutNoise(state)));
-    const RingKinematics kin = unpack(getDiscrete<Vector>(m_forces, state, m_kinematicsIndex));
+    if (m_controller.isSampled() || (m_stateCount == 0 && !m_filtered)) return;
+    // continuous mode: the law's states (and the filter's) are integrated with the system (the
+    // reading has its bias but no noise: noise is defined per sample)
     Vector& zDot = m_forces.updZDot(state);
+    if (m_filtered) {
+        const SimTK::Vec3 reading = toSimTK(m_cell.calcReadingWithoutNoise(state));
+        const SimTK::Vec3 filtered = zVec3(m_forces.getZ(state), m_filterZIndex);
+        const double rate = 2 * M_PI * m_controller.fields().force_cutoff;
+        for (int i = 0; i < 3; ++i) zDot[m_filterZIndex + i] = rate * (reading[i] - filtered[i]);
+    }
+    if (m_stateCount == 0) return;
+    const ControlInputs in = calcContinuousInputs(state);
+    const RingKinematics kin = unpack(getDiscrete<Vector>(m_forces, state, m_kinematicsIndex));
     law.calcStateDerivatives(in, kin, getParameters(state).data(), states(state), &zDot[m_zIndex]);
 }
 
@@ -138,12 +164,18 @@ void ControllerImpl::initialize(State& state, const RingKinematics& kinematics) 
         for (int i = 0; i < s.size(); ++i) s[i] = x[i];
         Vector& buffer = updDiscrete<Vector>(m_forces, state, m_bufferIndex);
         for (int i = 0; i < buffer.size(); ++i) buffer[i] = reading[i % 3];
+        // the filter starts at the reading: the law's first input is the reading either way
+        if (m_filtered) updDiscrete<SimTK::Vec3>(m_forces, state, m_filteredIndex) = reading;
         const ControlOutputs out =
             law.calcOutputs(in, kinematics, getParameters(state).data(), dataOf(s));
-        updDiscrete<SimTK::Vec2>(m_forces, state, m_heldIndex) =
-            SimTK::Vec2(out.torque, out.desiredAngle);
-    } else if (!x.empty()) {
+        updDiscrete<Held>(m_forces, state, m_heldIndex) = held(out, in);
+    } else {
         for (std::size_t i = 0; i < x.size(); ++i) m_forces.updZ(state)[m_zIndex + int(i)] = x[i];
+        // the continuous loop reads without noise: its filter starts at that reading
+        if (m_filtered) {
+            const Vec3 start = m_cell.calcReadingWithoutNoise(state);
+            for (int i = 0; i < 3; ++i) m_forces.updZ(state)[m_filterZIndex + i] = start[i];
+        }
     }
 }
 
@@ -156,14 +188,23 @@ void ControllerImpl::sample(State& state) const {
     for (int i = 0; i + 3 < buffer.size(); ++i) buffer[i] = buffer[i + 3];
     const Vec3 reading = m_cell.calcReading(state, k);
     for (int i = 0; i < 3; ++i) buffer[buffer.size() - 3 + i] = reading[i];
-    const ControlInputs in = calcInputs(state, SimTK::Vec3(buffer[0], buffer[1], buffer[2]));
+    SimTK::Vec3 used(buffer[0], buffer[1], buffer[2]);
+    if (m_filtered) {
+        // F_f += alpha (F - F_f), alpha = 1 - exp(-2 pi fc / rate), as alpha F + (1 - alpha) F_f;
+        // a cut-off far above the rate (exp rounds to 0, alpha to 1) is the reading bit for bit
+        const double keep = std::exp(-2 * M_PI * m_controller.fields().force_cutoff /
+                                     m_controller.fields().sample_rate);
+        SimTK::Vec3& filtered = updDiscrete<SimTK::Vec3>(m_forces, state, m_filteredIndex);
+        filtered = keep == 0 ? used : (1 - keep) * used + keep * filtered;
+        used = filtered;
+    }
+    const ControlInputs in = calcInputs(state, used);
     const RingKinematics kin = unpack(getDiscrete<Vector>(m_forces, state, m_kinematicsIndex));
     const Parameters p = getParameters(state);
     Vector& x = updDiscrete<Vector>(m_forces, state, m_sampledStateIndex);
     if (x.size() > 0) law.step(in, kin, p.data(), period, &x[0]);
     const ControlOutputs out = law.calcOutputs(in, kin, p.data(), dataOf(x));
-    updDiscrete<SimTK::Vec2>(m_forces, state, m_heldIndex) =
-        SimTK::Vec2(out.torque, out.desiredAngle);
+    updDiscrete<Held>(m_forces, state, m_heldIndex) = held(out, in);
 }
 
 ControllerReport ControllerImpl::calcReport(const State& state) const {
@@ -171,14 +212,19 @@ ControllerReport ControllerImpl::calcReport(const State& state) const {
     ControllerReport report;
     report.states.assign(x, x + m_stateCount);
     if (m_controller.isSampled()) {
-        const SimTK::Vec2& held = getDiscrete<SimTK::Vec2>(m_forces, state, m_heldIndex);
-        report.torque = held[0];
-        report.desiredAngle = held[1];
+        const Held& h = getDiscrete<Held>(m_forces, state, m_heldIndex);
+        report.torque = h[0];
+        report.desiredAngle = h[1];
+        report.force = {h[2], h[3], h[4]};
         return report;
     }
-    const ControlOutputs out = calcContinuousOutputs(state);
+    const ControlInputs in = calcContinuousInputs(state);
+    const RingKinematics kin = unpack(getDiscrete<Vector>(m_forces, state, m_kinematicsIndex));
+    const ControlOutputs out =
+        m_controller.law().calcOutputs(in, kin, getParameters(state).data(), x);
     report.torque = out.torque;
     report.desiredAngle = out.desiredAngle;
+    report.force = in.force;
     return report;
 }
 

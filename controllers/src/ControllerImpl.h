@@ -46,6 +46,8 @@ private:
     using Parameters = std::array<double, ControlLaw::kMaxParameters>;
     Parameters getParameters(const SimTK::State& state) const;
     ControlInputs calcInputs(const SimTK::State& state, const SimTK::Vec3& forceInSensor) const;
+    // the continuous loop's inputs: the reading without noise, or its filtered value
+    ControlInputs calcContinuousInputs(const SimTK::State& state) const;
     const double* states(const SimTK::State& state) const;
     int delaySamples() const;
 
@@ -57,10 +59,13 @@ private:
     int m_motorQ;
     std::vector<StateParameter> m_parameters;
     int m_stateCount;  // the law's
+    bool m_filtered;   // the law reads the force and force_cutoff > 0
     // topology resources, allocated once in realizeTopology (Simbody's own pattern)
     mutable SimTK::DiscreteVariableIndex m_kinematicsIndex;
     mutable SimTK::DiscreteVariableIndex m_sampledStateIndex, m_heldIndex, m_bufferIndex;
+    mutable SimTK::DiscreteVariableIndex m_filteredIndex;  // sampled, filtered: F_f
     mutable SimTK::ZIndex m_zIndex;
+    mutable SimTK::ZIndex m_filterZIndex;  // continuous, filtered: F_f
     // the model outputs the law reads, bound once while the Model is built
     mutable std::vector<BoundOutput> m_outputs;
 };

@@ -15,8 +15,19 @@
 /// gear of the ring's exoskeleton part (`ring_gear`, by default the coordinate of the joint that
 /// carries the load cell's ring), which turns `gear_ratio` times the motor.
 ///
-/// Outputs: desired_angle (rad), torque (N m, commanded, before the motor's limit) and each of
-/// the law's internal states by name (LawState).
+/// `force_cutoff` > 0 low-passes the reading before the law sees it, with a first-order filter
+/// of that cut-off fc (Hz) on the reading in the sensor's frame (where a hardware filter acts on
+/// the load cell's channels, and where the delay line keeps its readings), then expressed in
+/// ground. Continuous: three more z states, dF_f/dt = 2 pi fc (F - F_f), F the reading without
+/// noise; sampled: a discrete 3-vector, each sample F_f = alpha F + (1 - alpha) F_f with
+/// alpha = 1 - exp(-2 pi fc / sample_rate), F the (delayed) reading; both start at the reading at
+/// the assembly. The paper does not say whether its load-cell force was filtered. A cut-off of 0
+/// (the default) adds nothing: the law sees the raw reading. A law that does not read the force
+/// ignores it.
+///
+/// Outputs: desired_angle (rad), torque (N m, commanded, before the motor's limit), each of the
+/// law's internal states by name (LawState), and for a law that reads the force `force_used`
+/// (N, ground: what the law acted on, filtered and delayed; sampled, at the last sample).
 
 #include <memory>
 #include <stdexcept>
@@ -42,9 +53,10 @@ struct ControllerFields {
     std::string load_cell = "load_cell";  ///< the LoadCell it reads
     /// coordinate of the ring part's gear ("": the one of the joint carrying the load cell's ring)
     std::string ring_gear;
-    double gear_ratio = -1;  ///< ring gear angle / motor angle
-    double sample_rate = 0;  ///< Hz; 0 = continuous
-    double delay = 0;        ///< s, sensor delay (sampled mode only)
+    double gear_ratio = -1;   ///< ring gear angle / motor angle
+    double sample_rate = 0;   ///< Hz; 0 = continuous
+    double delay = 0;         ///< s, sensor delay (sampled mode only)
+    double force_cutoff = 0;  ///< Hz, first-order low-pass on the force reading; 0 = raw
 };
 
 /// What a controller reports at a State.
@@ -52,6 +64,9 @@ struct ControllerReport {
     double torque = 0;           ///< commanded torque, N*m (before the motor's limit)
     double desiredAngle = 0;     ///< theta_d, rad
     std::vector<double> states;  ///< the law's internal states (admittance: x, x')
+    /// the ring force the law acted on (filtered, delayed), N, in ground; zero for a law that
+    /// does not read it
+    std::array<double, 3> force{0, 0, 0};
 };
 
 class Controller : public Component {
@@ -61,6 +76,9 @@ public:
     /// Highest loop rate (Hz): each sample is a Simbody event that ends an integrator step, so a
     /// run at 10 kHz takes ~7 s a simulated second here (the hardware loop ran at 155 Hz).
     static constexpr double kMaxSampleRate = 1e4;
+    /// Highest force_cutoff (Hz): far above any rate of the system, the filter is the raw
+    /// reading (sampled, alpha rounds to 1; continuous, a stiff state: an implicit integrator).
+    static constexpr double kMaxForceCutoff = 1e12;
     ComponentKind kind() const override { return ComponentKind::Force; }
     void validate(Diagnostics& diagnostics) const override;
     void connect(ConnectContext& context) override;
@@ -122,8 +140,8 @@ private:
 };
 
 /// Adds the ControllerFields attributes (motor, load_cell, ring_gear, gear_ratio, sample_rate,
-/// delay) to the table of a controller spec S deriving from ControllerFields; a new controller's
-/// attributes() calls it first, then adds its law's parameters with .inState().
+/// delay, force_cutoff) to the table of a controller spec S deriving from ControllerFields; a new
+/// controller's attributes() calls it first, then adds its law's parameters with .inState().
 template <class S>
 void addControllerAttributes(AttributeTable& t) {
     t.reference<S>("motor", &S::motor).refersTo("Motor").doc("the motor it drives");
@@ -141,6 +159,12 @@ void addControllerAttributes(AttributeTable& t) {
         .unit("s")
         .bounds(Bounds::closed(0, limits::kTime))
         .doc("age of the sensor readings the loop uses (sampled mode)");
+    t.real<S>("force_cutoff", &S::force_cutoff)
+        .unit("Hz")
+        .bounds(Bounds::closed(0, Controller::kMaxForceCutoff))
+        .doc(
+            "cut-off of a first-order low-pass on the force reading the law sees; 0 = the raw "
+            "reading (ignored by a law that does not read the force)");
 }
 
 }  // namespace handexo
