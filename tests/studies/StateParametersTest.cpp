@@ -39,6 +39,7 @@ std::map<std::string, std::pair<std::string, std::string>> studies() {
         {"Motor", {kStudies + "paper_passive.xml", "motor"}},
         {"RingBushing", {kStudies + "paper_passive.xml", "index_ring"}},
         {"AdmittanceController", {kStudies + "paper_admittance.xml", "controller"}},
+        {"RingAdmittanceController", {kStudies + "paper_admittance_ring.xml", "controller"}},
         {"PDController",
          {passiveWith("pd",
                       "<PDController name=\"controller\" motor=\"motor\" "
@@ -105,5 +106,6 @@ TEST(StateParameters, EachActsAsARebuiltModelWould) {
             ++checked;
         }
     }
-    EXPECT_EQ(checked, 11);  // Motor 2, RingBushing 2, PDController 3, AdmittanceController 4
+    // Motor 2, RingBushing 2, PDController 3, AdmittanceController 4, RingAdmittanceController 4
+    EXPECT_EQ(checked, 15);
 }
