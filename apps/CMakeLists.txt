@@ -1,6 +1,6 @@
 find_package(CLI11 REQUIRED)
 add_executable(handexo src/main.cpp src/CalibrateCommand.cpp src/CompareCommand.cpp src/PaperCommand.cpp
-    src/ProcessCommand.cpp
+    src/PaperRobustnessCommand.cpp src/PaperRuns.cpp src/ProcessCommand.cpp
     src/Progress.cpp src/Registry.cpp src/RunCommand.cpp src/SchemaCommand.cpp
     src/SessionPaths.cpp src/SnapshotCommand.cpp src/SweepCommand.cpp src/SynthSessionCommand.cpp
     src/TuneCommand.cpp src/ValidateCommand.cpp src/ViewCommand.cpp)

@@ -1,14 +1,16 @@
 // handexo paper --out DIR [--jobs N] [--set COMPONENT.ATTRIBUTE=VALUE ...] [--quiet]
+//               [--stability-map | --robustness]
 // The paper's section 3.2 in one command: the sweep models/studies/paper.xml, its table, the
-// comparison with the paper's numbers, Figs. 7-11 and the pictures of Figs. 2b and 12. Rerunning
-// it reuses the finished cases.
+// comparison with the paper's numbers, Figs. 7-11 and the pictures of Figs. 2b and 12; the same
+// cases run on past the motion's end (DIR/after_stop) give the phases of Figs. 8-9 and the peak
+// force by phase. Rerunning it reuses the finished cases.
 
 #include <chrono>
 #include <filesystem>
 #include <iostream>
 
 #include "Commands.h"
-#include "Progress.h"
+#include "PaperRuns.h"
 #include "SessionPaths.h"
 #include "handexo/base/AtomicFile.h"
 #include "handexo/base/Diagnostics.h"
@@ -17,41 +19,27 @@
 #include "handexo/paper/PaperSnapshots.h"
 #include "handexo/paper/StabilityMap.h"
 #include "handexo/studies/ParametricStudy.h"
+#include "handexo/studies/StudyParameter.h"
 #include "handexo/studies/SweepSummary.h"
 
 namespace handexo::cli {
 
 namespace {
+// s: the paper's cases last as long as its motion (1.5 s, paper_passive.xml and
+// paper_admittance.xml); they are run again this much longer for the phase after the stop
+constexpr double kPaperDuration = 1.5, kPastStop = 0.5;
 
-// the plan of sweep file `file`, with `settings` added to every case
-SweepPlan planWith(const std::string& file, const std::vector<std::string>& settings) {
-    SweepPlan plan = readSweepFile(file, registry());
+// the duration of the runs past the stop: the cases' own (a --set study.duration, else the
+// paper's) and kPastStop more
+std::string pastStopDuration(const std::vector<std::string>& settings) {
+    double duration = kPaperDuration;
     for (const auto& text : settings) {
         const SweepSetting s = parseSweepSetting(text, "--set");
-        for (auto& c : plan.cases) c.settings.push_back(s);
-        if (std::find(plan.parameters.begin(), plan.parameters.end(), s.parameter()) ==
-            plan.parameters.end())
-            plan.parameters.push_back(s.parameter());
+        if (s.component == "study" && s.attribute == "duration")
+            duration = std::strtod(s.value.c_str(), nullptr);
     }
-    return plan;
+    return exactText(duration + kPastStop);
 }
-
-SweepReport runWithBar(const SweepPlan& plan, const std::string& dir, int jobs, bool quiet,
-                       const std::string& label, double maxWallTime, bool states = false) {
-    const ParametricStudy study(plan, registry());
-    SweepOptions options;
-    options.jobs = jobs;
-    options.maxWallTime = maxWallTime;
-    options.writeStates = states;
-    ProgressBar bar(label, quiet);
-    options.progress = [&](const SweepProgress& p) {
-        bar.update(p.total ? double(p.done) / p.total : 1.0,
-                   std::to_string(p.done) + "/" + std::to_string(p.total) + " cases, " +
-                       std::to_string(p.failed) + " failed");
-    };
-    return study.run(dir, options);
-}
-
 }  // namespace
 
 template <class Options>
@@ -97,13 +85,13 @@ void addPaperCommand(CLI::App& app) {
         std::string out, sweep;
         std::vector<std::string> settings;
         int jobs = 0;
-        bool quiet = false, stabilityMap = false;
+        bool quiet = false, stabilityMap = false, robustness = false;
         double maxWallTime = -1;
     };
     auto o = std::make_shared<Options>();
     cmd->add_option("--out", o->out,
                     "output folder (paper_summary.csv, paper_comparison.md, figures/ with Figs. 2b "
-                    "and 7-12, cases/)")
+                    "and 7-12, cases/, after_stop/)")
         ->required();
     cmd->add_option("--jobs", o->jobs, "worker threads (default: the machine's cores)");
     cmd->add_option("--set", o->settings,
@@ -117,8 +105,16 @@ void addPaperCommand(CLI::App& app) {
     cmd->add_flag("--stability-map", o->stabilityMap,
                   "instead: kp x m maps of peak force and oscillation, continuous and at 155 and "
                   "50 Hz (models/studies/stability_map*.xml), into DIR/stability");
+    cmd->add_flag("--robustness", o->robustness,
+                  "instead: the paper's cases under every formulation its text leaves open "
+                  "(motion shape, admittance variant, sampled loop and delay, filtered force, "
+                  "friction split, geometry), into DIR/robustness (robustness.md, .csv, figures)");
     cmd->callback([o] {
+        if (o->stabilityMap && o->robustness)
+            throw InputError("paper: --stability-map and --robustness are two different runs");
         if (o->stabilityMap) return runStabilityMaps(*o);
+        if (o->robustness)
+            return runPaperRobustness(o->out, o->jobs, o->quiet, o->maxWallTime, o->settings);
         const auto start = std::chrono::steady_clock::now();
         const std::string file = o->sweep.empty() ? modelsDir() + "/studies/paper.xml" : o->sweep;
         const SweepPlan plan = planWith(file, o->settings);
@@ -137,9 +133,19 @@ void addPaperCommand(CLI::App& app) {
         const std::vector<PaperCase> cases = readPaperCases(plan, o->out);
         writePaperSummary(cases, o->out + "/paper_summary.csv");
         const std::vector<PaperClaim> claims = comparePaper(cases);
-        const std::string markdown = paperComparisonMarkdown(claims);
+        // the same cases run on past the motion's end (it stops at 1.5 s): the phases of Figs.
+        // 8-9 and the peak force after the stop
+        std::vector<std::string> longer = o->settings;
+        longer.push_back("study.duration=" + pastStopDuration(o->settings));
+        const SweepPlan pastStop = planWith(file, longer);
+        const SweepReport pastReport = runWithBar(pastStop, o->out + "/after_stop", o->jobs,
+                                                  o->quiet, "past the stop", o->maxWallTime);
+        std::string markdown = paperComparisonMarkdown(claims);
+        if (pastReport.progress.failed == 0)
+            markdown +=
+                "\n" + phasePeaksMarkdown(readPaperCases(pastStop, o->out + "/after_stop", true));
         writeFileAtomically(o->out + "/paper_comparison.md", markdown);
-        auto problems = drawPaperFigures(o->out);
+        auto problems = drawPaperFigures(o->out, "after_stop");
         for (auto& p : drawPaperSnapshots(o->out, cases, registry())) problems.push_back(p);
         for (const auto& p : problems) std::cerr << "handexo paper: " << p << '\n';
         const double seconds =

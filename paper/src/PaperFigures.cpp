@@ -4,12 +4,14 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <sstream>
 #include <thread>
 
 #include "handexo/base/AtomicFile.h"
 #include "handexo/base/Table.h"
 #include "handexo/signal/Figures.h"
+#include "handexo/studies/MotionPhases.h"
 
 namespace handexo {
 
@@ -26,9 +28,31 @@ struct Series {
 };
 
 struct Panel {
+    Panel(std::string title, std::string ylabel, std::vector<Series> series)
+        : title(std::move(title)), ylabel(std::move(ylabel)), series(std::move(series)) {}
     std::string title, ylabel;
     std::vector<Series> series;
+    std::vector<MotionPhase> phases;  // shaded behind the lines, labelled at the top
 };
+
+// the phases as gnuplot rectangles behind the plot and labels along its top
+std::string phaseObjects(const std::vector<MotionPhase>& phases) {
+    static const std::map<std::string, std::pair<const char*, const char*>> styles = {
+        {"closing", {"#e5f5e0", "closing"}},
+        {"opening", {"#eae3f2", "opening"}},
+        {"after_stop", {"#fde9cf", "after the stop"}}};
+    std::ostringstream out;
+    int n = 0;
+    for (const MotionPhase& p : phases) {
+        const auto& [colour, label] = styles.at(p.name);
+        ++n;
+        out << "set object " << n << " rect from " << p.begin << ", graph 0 to " << p.end
+            << ", graph 1 behind fc rgb '" << colour << "' fs solid 1.0 noborder\n"
+            << "set label " << n << " '" << label << "' at " << 0.5 * (p.begin + p.end)
+            << ", graph 0.96 center font ',9' tc rgb '#555555'\n";
+    }
+    return out.str();
+}
 
 std::string quoted(const std::string& s) {
     return "'" + s + "'";
@@ -39,7 +63,7 @@ Series line(const std::string& id, const std::string& column, const std::string&
             double scale = 1) {
     static const char* colours[] = {"#000000", "#1f77b4", "#d62728",
                                     "#2ca02c", "#9467bd", "#ff7f0e"};
-    return {id, column, title, scale, index == 0 ? 2 : 1, colours[index % 6]};
+    return {id, column, title, scale, index == 0 ? 2 : 1, colours[index % 6], ""};
 }
 
 std::string plots(const std::vector<Panel>& panels, int columns, const std::string& title) {
@@ -47,7 +71,9 @@ std::string plots(const std::vector<Panel>& panels, int columns, const std::stri
     const int rows = (int(panels.size()) + columns - 1) / columns;
     out << "set multiplot layout " << rows << "," << columns << " title " << quoted(title) << "\n";
     for (const Panel& p : panels) {
-        out << "set title " << quoted(p.title) << "\nset ylabel " << quoted(p.ylabel) << "\nplot ";
+        out << "set title " << quoted(p.title) << "\nset ylabel " << quoted(p.ylabel) << "\n"
+            << phaseObjects(p.phases) << (p.phases.empty() ? "" : "set key outside right top\n")
+            << "plot ";
         for (std::size_t i = 0; i < p.series.size(); ++i) {
             const Series& s = p.series[i];
             const std::string file =
@@ -56,7 +82,8 @@ std::string plots(const std::vector<Panel>& panels, int columns, const std::stri
                 << quoted(s.column) << ")*" << s.scale << ") with lines lw 2 dt " << s.dash
                 << " lc rgb " << quoted(s.colour) << " title " << quoted(s.title);
         }
-        out << "\n";
+        out << "\n"
+            << (p.phases.empty() ? "" : "unset object\nunset label\nset key inside top right\n");
     }
     out << "unset multiplot\n";
     return out.str();
@@ -201,11 +228,26 @@ std::vector<std::string> drawStabilityMap(
     return problems;
 }
 
-std::vector<std::string> drawPaperFigures(const std::string& dir) {
+std::vector<std::string> drawPaperFigures(const std::string& dir, const std::string& pastStop) {
     namespace fs = std::filesystem;
     const std::string figures = dir + "/figures";
     fs::create_directories(figures);
     const std::string p = "passive";
+    // Figs. 8-10 from the runs past the motion's end when there are, with the phases shaded
+    std::vector<MotionPhase> phases;
+    const std::string longPassive = dir + "/" + pastStop + "/cases/passive/timeseries.csv";
+    if (!pastStop.empty() && fs::exists(longPassive)) {
+        const Table t = readTable(longPassive);
+        if (t.find("time") >= 0 && t.find("mcp_flexion_speed") >= 0)
+            phases = motionPhases(t.column("time"), t.column("mcp_flexion_speed"));
+    }
+    auto pastTheStop = [&](Panel panel) {
+        if (phases.empty()) return panel;
+        panel.phases = phases;
+        for (Series& s : panel.series)
+            s.file = "../" + pastStop + "/cases/" + s.caseId + "/timeseries.csv";
+        return panel;
+    };
     auto kpSeries = [&](const std::string& mass, const std::vector<std::string>& gains,
                         const std::string& column, const std::string& unit, double scale) {
         Panel panel{"m = " + mass + " kg", unit, {line(p, column, "passive", 0, scale)}};
@@ -260,12 +302,14 @@ std::vector<std::string> drawPaperFigures(const std::string& dir) {
                               {line(p, "mcp_flexion_speed", "MCP flexion", 1, kDeg),
                                line(p, "motor_speed", "motor", 2, kDeg)}}},
                             1)},
-        {"fig8", lineFigure("fig8", "Fig. 8: ring force z, admittance control by kp",
-                            {kpSeries("0.1", gains01, "ring_force_z", "ring force z (N)", 1),
-                             kpSeries("0.01", gains001, "ring_force_z", "ring force z (N)", 1)},
-                            2)},
+        {"fig8",
+         lineFigure(
+             "fig8", "Fig. 8: ring force z, admittance control by kp",
+             {pastTheStop(kpSeries("0.1", gains01, "ring_force_z", "ring force z (N)", 1)),
+              pastTheStop(kpSeries("0.01", gains001, "ring_force_z", "ring force z (N)", 1))},
+             2)},
         {"fig9", lineFigure("fig9", "Fig. 9: ring force z by virtual mass",
-                            {massSeries("ring_force_z", "ring force z (N)", 1)}, 1)},
+                            {pastTheStop(massSeries("ring_force_z", "ring force z (N)", 1))}, 1)},
         {"fig10", lineFigure("fig10", "Fig. 10: motor torque",
                              {kpSeries("0.01", gains001, "motor_torque", "motor torque (N m)", 1),
                               massSeries("motor_torque", "motor torque (N m)", 1)},

@@ -1,7 +1,9 @@
 #include "handexo/paper/PaperReport.h"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <map>
 #include <set>
@@ -30,8 +32,19 @@ double get(const PaperCase& c, const std::string& key) {
     return it == c.summary.end() || !it->is_number() ? NAN : it->get<double>();
 }
 
+// a case that diverged (unstable) or did not finish is not calm
 bool oscillates(const PaperCase& c) {
-    return c.summary.value("oscillating", false);
+    return c.status != "ok" || c.summary.value("oscillating", false);
+}
+
+// a statement's row, undecided when a number behind it is not finite
+PaperClaim claim(std::string quantity, std::string paper, std::string ours, std::string difference,
+                 bool agrees, std::string note, std::initializer_list<double> numbers) {
+    PaperClaim c{std::move(quantity),   std::move(paper), std::move(ours),
+                 std::move(difference), agrees,           std::move(note)};
+    for (double v : numbers) c.decided = c.decided && std::isfinite(v);
+    if (!c.decided) c.agrees = false;
+    return c;
 }
 
 struct Finder {
@@ -61,16 +74,32 @@ std::string yesNo(bool b) {
 
 }  // namespace
 
-std::vector<PaperCase> readPaperCases(const SweepPlan& plan, const std::string& dir) {
+std::vector<PaperCase> readPaperCases(const SweepPlan& plan, const std::string& dir,
+                                      bool allowStopped) {
     std::vector<PaperCase> cases;
     for (const SweepCase& sc : plan.cases) {
         const CaseOutcome o = readCaseOutcome(dir, sc);
-        if (o.status != CaseOutcome::Status::Done)
+        if (o.status != CaseOutcome::Status::Done && !allowStopped)
             throw InputError("case '" + sc.id + "' did not run (" + toString(o.status) + ")" +
                              (o.message.empty() ? "" : ": " + o.message));
         PaperCase c;
         c.id = sc.id;
-        c.summary = o.summary;
+        c.status = o.status == CaseOutcome::Status::Done ? "ok" : toString(o.status);
+        if (o.status == CaseOutcome::Status::Done) c.summary = o.summary;
+        // the case's parameters from its settings when it left no summary
+        if (!o.summary.contains("parameters")) {
+            c.mode = "admittance";
+            for (const SweepSetting& s : sc.settings)
+                if (s.component == "controller")
+                    for (auto [name, slot] : {std::pair<const char*, double*>{"m", &c.m},
+                                              {"c", &c.c},
+                                              {"kp", &c.kp},
+                                              {"kd", &c.kd}})
+                        if (s.attribute == name) *slot = std::strtod(s.value.c_str(), nullptr);
+            if (std::isnan(c.m)) c.mode = "passive";
+            cases.push_back(std::move(c));
+            continue;
+        }
         // the paper's study files call their controller "controller"
         const auto& parameters = o.summary.at("parameters").at("controller");
         c.mode = parameters.value("type", "") == "PassiveController" ? "passive" : "admittance";
@@ -81,7 +110,7 @@ std::vector<PaperCase> readPaperCases(const SweepPlan& plan, const std::string& 
                                       {"kd", &c.kd}})
                 *slot = parameters.value(name, std::numeric_limits<double>::quiet_NaN());
         c.closingMeanTorque =
-            o.summary.value("mean_motor_torque_closing", std::numeric_limits<double>::quiet_NaN());
+            c.summary.value("mean_motor_torque_closing", std::numeric_limits<double>::quiet_NaN());
         cases.push_back(std::move(c));
     }
     return cases;
@@ -110,13 +139,15 @@ std::vector<PaperClaim> comparePaper(const std::vector<PaperCase>& cases) {
     const PaperCase& passive = f.passive();
     std::vector<PaperClaim> rows;
     const double passivePeak = get(passive, "peak_ring_force_z");
-    rows.push_back({"passive: peak ring force over the cycle (N)", "slightly under 1.45",
-                    fmt("%.3f", passivePeak), fmt("%+.3f", passivePeak - 1.45),
-                    passivePeak <= 1.45 && passivePeak > 1.35,
-                    "calibrated (models/README.md): the ring station and motor damping"});
+    rows.push_back(claim("passive: peak ring force over the cycle (N)", "slightly under 1.45",
+                         fmt("%.3f", passivePeak), fmt("%+.3f", passivePeak - 1.45),
+                         passivePeak <= 1.45 && passivePeak > 1.35,
+                         "calibrated (models/README.md): the ring station and motor damping",
+                         {passivePeak}));
     const double angle = get(passive, "peak_motor_angle_deg");
-    rows.push_back({"passive: peak motor angle (deg)", "slightly under 14", fmt("%.2f", angle),
-                    fmt("%+.2f", angle - 14), angle < 14 && angle > 13, "calibrated"});
+    rows.push_back(claim("passive: peak motor angle (deg)", "slightly under 14", fmt("%.2f", angle),
+                         fmt("%+.2f", angle - 14), angle < 14 && angle > 13, "calibrated",
+                         {angle}));
 
     // the best assistance among the admittance cases, both ways
     for (const auto& [key, what] : std::vector<std::pair<std::string, std::string>>{
@@ -125,34 +156,36 @@ std::vector<PaperClaim> comparePaper(const std::vector<PaperCase>& cases) {
         const PaperCase& paperBest = f.at(0.01, 1);
         const double ours = get(paperBest, key), base = get(passive, key);
         const double reduction = 100 * (1 - ours / base);
-        rows.push_back({"m = 0.01, kp = 1: peak ring force, " + what + " (N)",
-                        "0.52 (the smallest)", fmt("%.3f", ours), fmt("%+.3f", ours - 0.52),
-                        std::abs(ours - 0.52) < 0.1 && best == &paperBest,
-                        best ? "smallest of our calm cases: " + best->id + " at " +
-                                   fmt("%.3f", get(*best, key)) + " N"
-                             : "every admittance case oscillates"});
-        rows.push_back({"m = 0.01, kp = 1: reduction from passive, " + what, "more than 64 %",
-                        fmt("%.1f %%", reduction), fmt("%+.1f points", reduction - 64),
-                        reduction > 64, "1 - peak / passive peak (" + fmt("%.3f", base) + " N)"});
+        rows.push_back(claim("m = 0.01, kp = 1: peak ring force, " + what + " (N)",
+                             "0.52 (the smallest)", fmt("%.3f", ours), fmt("%+.3f", ours - 0.52),
+                             std::abs(ours - 0.52) < 0.1 && best == &paperBest,
+                             best ? "smallest of our calm cases: " + best->id + " at " +
+                                        fmt("%.3f", get(*best, key)) + " N"
+                                  : "every admittance case oscillates",
+                             {ours}));
+        rows.push_back(
+            claim("m = 0.01, kp = 1: reduction from passive, " + what, "more than 64 %",
+                  fmt("%.1f %%", reduction), fmt("%+.1f points", reduction - 64), reduction > 64,
+                  "1 - peak / passive peak (" + fmt("%.3f", base) + " N)", {ours, base}));
     }
 
     // oscillation
     const PaperCase& m01kp2 = f.at(0.1, 2);
     const std::string sustained =
         "the index measures sustained high-frequency force; early transients show in Fig. 8";
-    rows.push_back({"m = 0.1, kp = 2 oscillates", "yes", yesNo(oscillates(m01kp2)),
-                    "oscillation index " + fmt("%.3f", get(m01kp2, "oscillation_index")),
-                    oscillates(m01kp2), sustained});
+    rows.push_back(claim("m = 0.1, kp = 2 oscillates", "yes", yesNo(oscillates(m01kp2)),
+                         "oscillation index " + fmt("%.3f", get(m01kp2, "oscillation_index")),
+                         oscillates(m01kp2), sustained, {}));
     const PaperCase* above = nullptr;
     for (const auto& c : cases)
         if (c.mode == "admittance" && std::abs(c.m - 0.01) < 1e-12 && c.kp > 1 &&
             (!above || c.kp > above->kp))
             above = &c;
     if (!above) throw InputError("paper comparison: no case with m = 0.01 and kp above 1");
-    rows.push_back({"m = 0.01, kp = " + number(above->kp) + " (above 1) oscillates", "yes",
-                    yesNo(oscillates(*above)),
-                    "oscillation index " + fmt("%.3f", get(*above, "oscillation_index")),
-                    oscillates(*above), sustained});
+    rows.push_back(claim("m = 0.01, kp = " + number(above->kp) + " (above 1) oscillates", "yes",
+                         yesNo(oscillates(*above)),
+                         "oscillation index " + fmt("%.3f", get(*above, "oscillation_index")),
+                         oscillates(*above), sustained, {}));
     bool calm = true;
     std::string calmList;
     for (auto [m, kp] : std::vector<std::pair<double, double>>{
@@ -161,50 +194,53 @@ std::vector<PaperClaim> comparePaper(const std::vector<PaperCase>& cases) {
         calmList +=
             (calmList.empty() ? "" : ", ") + fmt("%.3f", get(f.at(m, kp), "oscillation_index"));
     }
-    rows.push_back({"kp up to 1 (m = 0.1 and 0.01) does not oscillate", "yes", yesNo(calm),
-                    "indices " + calmList, calm, ""});
+    rows.push_back(claim("kp up to 1 (m = 0.1 and 0.01) does not oscillate", "yes", yesNo(calm),
+                         "indices " + calmList, calm, "", {}));
 
     // trends
     const double p01 = get(f.at(0.1, 0.1), "peak_ring_force_z"),
                  p1 = get(f.at(0.1, 1), "peak_ring_force_z");
-    rows.push_back({"m = 0.1: kp 0.1 -> 1 lowers the peak force", "yes",
-                    fmt("%.3f", p01) + " -> " + fmt("%.3f", p1) + " N", fmt("%+.3f N", p1 - p01),
-                    p1 < p01, ""});
+    rows.push_back(claim("m = 0.1: kp 0.1 -> 1 lowers the peak force", "yes",
+                         fmt("%.3f", p01) + " -> " + fmt("%.3f", p1) + " N",
+                         fmt("%+.3f N", p1 - p01), p1 < p01, "", {p01, p1}));
     std::string masses;
     bool increasing = true;
-    double previous = -1;
-    for (double m : {0.01, 0.1, 1.0, 10.0}) {
-        const double peak = get(f.at(m, 1), "peak_ring_force_z");
+    double previous = -1, peaks[4];
+    for (int i = 0; i < 4; ++i) {
+        const double peak =
+            get(f.at(std::array<double, 4>{0.01, 0.1, 1.0, 10.0}[i], 1), "peak_ring_force_z");
         masses += (masses.empty() ? "" : ", ") + fmt("%.3f", peak);
         increasing = increasing && peak > previous;
-        previous = peak;
+        previous = peaks[i] = peak;
     }
     rows.push_back(
-        {"kp = 1: a larger m gives less assistance (peak force for m = 0.01, 0.1, 1, 10)",
-         "yes, increasing", masses + " N", "", increasing, ""});
+        claim("kp = 1: a larger m gives less assistance (peak force for m = 0.01, 0.1, 1, 10)",
+              "yes, increasing", masses + " N", "", increasing, "",
+              {peaks[0], peaks[1], peaks[2], peaks[3]}));
     const PaperCase& m10 = f.at(10, 1);
     const PaperCase& m001 = f.at(0.01, 1);
     const bool opposite = m10.closingMeanTorque * m001.closingMeanTorque < 0;
-    rows.push_back({"m = 10: motor torque while closing, opposite to the assistive cases",
-                    "yes (resistance)",
-                    fmt("%+.4f", m10.closingMeanTorque) + " vs " +
-                        fmt("%+.4f", m001.closingMeanTorque) + " N*m (m = 0.01)",
-                    "", opposite, "time means over the closing phase"});
+    rows.push_back(claim("m = 10: motor torque while closing, opposite to the assistive cases",
+                         "yes (resistance)",
+                         fmt("%+.4f", m10.closingMeanTorque) + " vs " +
+                             fmt("%+.4f", m001.closingMeanTorque) + " N*m (m = 0.01)",
+                         "", opposite, "time means over the closing phase",
+                         {m10.closingMeanTorque, m001.closingMeanTorque}));
     const double p10 = get(m10, "peak_ring_force_z");
-    rows.push_back({"m = 10: peak ring force above passive (N)", "yes (resistance)",
-                    fmt("%.3f", p10), fmt("%+.3f vs passive", p10 - passivePeak), p10 > passivePeak,
-                    ""});
+    rows.push_back(claim("m = 10: peak ring force above passive (N)", "yes (resistance)",
+                         fmt("%.3f", p10), fmt("%+.3f vs passive", p10 - passivePeak),
+                         p10 > passivePeak, "", {p10, passivePeak}));
 
     // activations
     for (const auto& [key, group] : std::vector<std::pair<std::string, std::string>>{
              {"mean_activation_flexors", "flexors"}, {"mean_activation_extensors", "extensors"}}) {
         const double a0 = get(passive, key), a1 = get(m001, key), a10 = get(m10, key);
-        rows.push_back({"m = 0.01, kp = 1: mean " + group + " activation below passive", "yes",
-                        fmt("%.4f", a1) + " vs " + fmt("%.4f", a0),
-                        fmt("%+.1f %%", 100 * (a1 / a0 - 1)), a1 < a0, ""});
-        rows.push_back({"m = 10: mean " + group + " activation above passive", "yes",
-                        fmt("%.4f", a10) + " vs " + fmt("%.4f", a0),
-                        fmt("%+.1f %%", 100 * (a10 / a0 - 1)), a10 > a0, ""});
+        rows.push_back(claim("m = 0.01, kp = 1: mean " + group + " activation below passive", "yes",
+                             fmt("%.4f", a1) + " vs " + fmt("%.4f", a0),
+                             fmt("%+.1f %%", 100 * (a1 / a0 - 1)), a1 < a0, "", {a0, a1}));
+        rows.push_back(claim("m = 10: mean " + group + " activation above passive", "yes",
+                             fmt("%.4f", a10) + " vs " + fmt("%.4f", a0),
+                             fmt("%+.1f %%", 100 * (a10 / a0 - 1)), a10 > a0, "", {a0, a10}));
     }
     return rows;
 }
@@ -221,7 +257,11 @@ std::string paperComparisonMarkdown(const std::vector<PaperClaim>& claims) {
     int disagreements = 0;
     for (const auto& c : claims) {
         out << "| " << c.quantity << " | " << c.paper << " | " << c.ours << " | " << c.difference
-            << " | " << (c.agrees ? "yes" : "**no**") << " | " << c.note << " |\n";
+            << " | "
+            << (!c.decided ? "n/a"
+                : c.agrees ? "yes"
+                           : "**no**")
+            << " | " << c.note << " |\n";
         disagreements += c.agrees ? 0 : 1;
     }
     out << "\n"
@@ -230,7 +270,33 @@ std::string paperComparisonMarkdown(const std::vector<PaperClaim>& claims) {
     for (const auto& c : claims)
         if (!c.agrees)
             out << "- " << c.quantity << ": the paper says " << c.paper << ", we get " << c.ours
-                << ".\n";
+                << (c.decided ? "" : " (undecided: a case it needs diverged or failed)") << ".\n";
+    return out.str();
+}
+
+std::string phasePeaksMarkdown(const std::vector<PaperCase>& cases) {
+    std::ostringstream out;
+    out << "## Peak ring force by phase of the motion\n\n"
+           "The cases run on past the motion's end (the finger stops at 1.5 s and holds), max "
+           "|F_z| in N over each phase: closing while the MCP flexes, opening while it extends, "
+           "after the stop while the finger holds still and the exoskeleton settles. A peak after "
+           "the stop is the controller's own transient, not assistance or resistance of a "
+           "motion.\n\n"
+           "| case | closing | opening | after the stop | the run's peak falls |\n"
+           "|---|---|---|---|---|\n";
+    for (const auto& c : cases) {
+        const double closing = get(c, "peak_ring_force_z_closing"),
+                     opening = get(c, "peak_ring_force_z_opening"),
+                     after = get(c, "peak_ring_force_z_after_stop");
+        std::string where = "n/a (" + c.status + ")";
+        if (c.status == "ok")
+            where = after > std::max(closing, opening) ? "**after the stop**"
+                    : opening > closing                ? "opening"
+                                                       : "closing";
+        auto cell = [](double v) { return std::isfinite(v) ? fmt("%.3f", v) : std::string("-"); };
+        out << "| " << c.id << " | " << cell(closing) << " | " << cell(opening) << " | "
+            << cell(after) << " | " << where << " |\n";
+    }
     return out.str();
 }
 

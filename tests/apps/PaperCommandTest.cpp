@@ -44,4 +44,15 @@ TEST(PaperCommand, WritesTheTableTheComparisonAndTheFigures) {
     }
     for (const char* f : {"states.csv", "model.xml"})
         EXPECT_TRUE(fs::exists(dir / "out/cases/passive" / f)) << f;
+    // the cases again, 0.5 s longer: the peak force by phase, Figs. 8-9 drawn from them with the
+    // phases shaded
+    EXPECT_NE(comparison.find("## Peak ring force by phase of the motion"), std::string::npos);
+    EXPECT_NE(comparison.find("| m0.01_kp1 | "), std::string::npos);
+    const auto summary =
+        nlohmann::json::parse(readText(dir / "out/after_stop/cases/passive/summary.json"));
+    EXPECT_EQ(summary["frames"].get<int>(), 801);  // 0.8 s at 1 ms
+    const std::string fig8 = readText(dir / "out/figures/fig8.gp");
+    EXPECT_NE(fig8.find("'../after_stop/cases/m0.01_kp1/timeseries.csv'"), std::string::npos);
+    EXPECT_NE(fig8.find("set object 1 rect from 0, graph 0 to "), std::string::npos) << fig8;
+    EXPECT_NE(fig8.find("'opening'"), std::string::npos);
 }

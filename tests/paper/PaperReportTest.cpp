@@ -2,53 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include "PaperTestCases.h"
 #include "handexo/base/Diagnostics.h"
 #include "handexo/paper/PaperReport.h"
 
 using namespace handexo;
 
-namespace {
-
-PaperCase admittance(double m, double kp, double peak, bool oscillating = false) {
-    PaperCase c;
-    c.id = "m" + std::to_string(m) + "_kp" + std::to_string(kp);
-    c.mode = "admittance";
-    c.m = m;
-    c.c = 0.01;
-    c.kp = kp;
-    c.kd = 0;
-    c.closingMeanTorque = m >= 10 ? -0.05 : 0.04;
-    c.summary = {{"peak_ring_force_z", peak},
-                 {"peak_ring_force_z_closing", peak},
-                 {"oscillating", oscillating},
-                 {"oscillation_index", oscillating ? 0.4 : 0.05},
-                 {"mean_activation_flexors", m >= 10 ? 0.06 : 0.04},
-                 {"mean_activation_extensors", m >= 10 ? 0.09 : 0.07}};
-    return c;
-}
-
-// the paper's own story: every statement true
-std::vector<PaperCase> paperLike() {
-    PaperCase passive;
-    passive.id = "passive";
-    passive.mode = "passive";
-    passive.closingMeanTorque = 0;
-    passive.summary = {{"peak_ring_force_z", 1.449},      {"peak_ring_force_z_closing", 1.449},
-                       {"peak_motor_angle_deg", 13.8},    {"oscillating", false},
-                       {"mean_activation_flexors", 0.05}, {"mean_activation_extensors", 0.08}};
-    return {passive,
-            admittance(0.1, 0.1, 1.2),
-            admittance(0.1, 1, 0.8),
-            admittance(0.1, 2, 0.7, true),
-            admittance(0.01, 0.1, 1.1),
-            admittance(0.01, 0.5, 0.7),
-            admittance(0.01, 1, 0.52),
-            admittance(0.01, 1.5, 0.6, true),
-            admittance(1, 1, 1.3),
-            admittance(10, 1, 2.5)};
-}
-
-}  // namespace
+using test::paperLike;
 
 TEST(PaperReport, ThePapersOwnNumbersAgreeEverywhere) {
     const auto claims = comparePaper(paperLike());
@@ -91,4 +51,45 @@ TEST(PaperReport, NamesACaseItNeeds) {
                   std::string::npos)
             << e.what();
     }
+}
+
+TEST(PaperReport, ADivergedCaseOscillatesAndLeavesItsNumbersUndecided) {
+    auto cases = paperLike();
+    // m = 0.01, kp = 1 diverged: it is not calm, and the statements on its peak force,
+    // activations and torque have no number to judge
+    cases[6].status = "unstable";
+    cases[6].summary = nlohmann::json();
+    cases[6].closingMeanTorque = NAN;
+    const auto claims = comparePaper(cases);
+    ASSERT_EQ(claims.size(), 17u);
+    int undecided = 0;
+    for (const auto& c : claims) {
+        if (!c.decided) {
+            ++undecided;
+            EXPECT_FALSE(c.agrees) << c.quantity;
+        }
+        if (c.quantity.rfind("m = 0.1, kp = 2 oscillates", 0) == 0) {
+            EXPECT_TRUE(c.decided);
+        }
+        if (c.quantity.rfind("kp up to 1", 0) == 0) {
+            EXPECT_TRUE(c.decided);
+            EXPECT_FALSE(c.agrees);  // a diverged case is not calm
+        }
+    }
+    // its two peak forces and two reductions, the mass trend, the torque sign, two activations
+    EXPECT_EQ(undecided, 8);
+    EXPECT_NE(paperComparisonMarkdown(claims).find("| n/a |"), std::string::npos);
+}
+
+TEST(PaperReport, PhasePeaksSayWhenTheRunPeaksAfterTheStop) {
+    auto cases = paperLike();
+    cases[0].summary["peak_ring_force_z_opening"] = 0.5;
+    cases[0].summary["peak_ring_force_z_after_stop"] = 0.1;
+    cases[6].summary["peak_ring_force_z_opening"] = 0.3;
+    cases[6].summary["peak_ring_force_z_after_stop"] = 0.9;
+    cases[7].status = "unstable";
+    const std::string md = phasePeaksMarkdown(cases);
+    EXPECT_NE(md.find("| passive | 1.449 | 0.500 | 0.100 | closing |"), std::string::npos) << md;
+    EXPECT_NE(md.find("| 0.520 | 0.300 | 0.900 | **after the stop** |"), std::string::npos) << md;
+    EXPECT_NE(md.find("n/a (unstable)"), std::string::npos) << md;
 }

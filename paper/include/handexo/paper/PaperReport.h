@@ -21,6 +21,9 @@ struct PaperCase {
     std::string id;
     std::string mode;                             ///< passive | admittance
     double m = NAN, c = NAN, kp = NAN, kd = NAN;  ///< NaN for the passive case
+    /// ok, or (read with allowStopped) unstable, timeout, failed or missing: a stopped case's
+    /// summary holds its numbers up to the stop; a failed or missing one's is empty
+    std::string status = "ok";
     nlohmann::json summary;
     /// time mean of the motor torque while the MCP flexes, N*m (+ drives flexion); the run
     /// summary's mean_motor_torque_closing
@@ -28,8 +31,11 @@ struct PaperCase {
 };
 
 /// Reads every case of `plan` from sweep folder `dir`; throws InputError for a case that did
-/// not run (its message) or a folder that cannot be read.
-std::vector<PaperCase> readPaperCases(const SweepPlan& plan, const std::string& dir);
+/// not run (its message) or a folder that cannot be read. With `allowStopped` (the robustness
+/// study: a variant may make a case diverge), a case that did not end ok is read with its status
+/// instead: it counts as oscillating, and the statements that need its numbers are undecided.
+std::vector<PaperCase> readPaperCases(const SweepPlan& plan, const std::string& dir,
+                                      bool allowStopped = false);
 
 /// The admittance case that does not oscillate with the least summary value `key` (e.g.
 /// "peak_ring_force_z": the best assistance), or nullptr when every one oscillates.
@@ -47,6 +53,9 @@ struct PaperClaim {
     std::string difference;
     bool agrees = false;
     std::string note;
+    /// false when a number the statement needs is missing (a case that diverged or failed): the
+    /// statement is then neither confirmed nor refuted (n/a)
+    bool decided = true;
 };
 
 /// The comparison rows (cases found by their parameters: passive; m = 0.1 with kp 0.1, 1, 2;
@@ -56,5 +65,10 @@ std::vector<PaperClaim> comparePaper(const std::vector<PaperCase>& cases);
 
 /// The rows as a Markdown document (a table and a line per disagreement).
 std::string paperComparisonMarkdown(const std::vector<PaperClaim>& claims);
+
+/// A Markdown section: each case's peak ring force (max |F_z|, N) by phase of the motion
+/// (closing, opening, after the finger stops: the run summaries' _closing, _opening and
+/// _after_stop) and the phase the run's peak falls in, from `cases` run past the motion's end.
+std::string phasePeaksMarkdown(const std::vector<PaperCase>& cases);
 
 }  // namespace handexo
