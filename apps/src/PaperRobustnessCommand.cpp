@@ -4,7 +4,9 @@
 
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "Commands.h"
 #include "PaperRuns.h"
@@ -50,8 +52,9 @@ public:
         const auto start = Clock::now();
         VariantOutcome o;
         o.variant = v;
-        std::vector<std::string> settings = m_settings;
-        settings.insert(settings.end(), v.settings.begin(), v.settings.end());
+        // the variant's choices, then the user's --set (which change every case, so they win)
+        std::vector<std::string> settings = v.settings;
+        settings.insert(settings.end(), m_settings.begin(), m_settings.end());
         recalibrate(settings, o);
         settings.insert(settings.end(), o.calibration.begin(), o.calibration.end());
         const SweepPlan plan = planWith(v.sweep, settings);
@@ -83,6 +86,9 @@ private:
         for (const auto& t : m_targets)
             worst = std::max(worst, std::abs(check.run.summary.value(t.key, NAN) / t.value - 1));
         if (worst <= kRecalibrationTolerance) return;
+        // a re-calibration of this variant to these targets done before is reused
+        const std::string folder = m_dir + "/" + o.variant.name + "/calibration";
+        if (reuseCalibration(folder, passive, worst, o)) return;
         TargetFitSettings fit;
         fit.parameters =
             parseStudyParameters(recalibrationParameters(), registry(), passive, "re-calibration");
@@ -90,15 +96,51 @@ private:
         fit.jobs = m_jobs;
         try {
             const TargetFitResult r = fitSummaryTargets(passive, m_passiveFile, fit, registry());
-            writeTargetFit(r, m_passiveFile, m_dir + "/" + o.variant.name + "/calibration");
+            writeTargetFit(r, m_passiveFile, folder);
             for (const auto& s : r.overlay) o.calibration.push_back(s.text());
             o.runs += r.runs;
-            o.calibrationNote = std::string(r.reached() ? "refitted" : "refit NOT reached") +
-                                " (passive off by " + number(100 * worst) + " %): damping " +
-                                number(r.values[0]) + " N m s/rad, ring station " +
-                                number(1000 * r.values[1]) + " mm";
+            o.calibrationNote = note(r.reached(), worst, r.values);
         } catch (const std::exception& e) {
             o.calibrationNote = std::string("re-calibration failed, run as is: ") + e.what();
+        }
+    }
+
+    static std::string note(bool reached, double worst, const std::vector<double>& values) {
+        return std::string(reached ? "refitted" : "refit NOT reached") + " (passive off by " +
+               number(100 * worst) + " %): damping " + number(values.at(0)) +
+               " N m s/rad, ring station " + number(1000 * values.at(1)) + " mm";
+    }
+
+    // the fit in `folder` when it was made for these targets and parameters from this start
+    bool reuseCalibration(const std::string& folder, const ModelSpec& passive, double worst,
+                          VariantOutcome& o) const {
+        std::ifstream in(folder + "/target_fit.json");
+        if (!in) return false;
+        try {
+            const nlohmann::json j = nlohmann::json::parse(in);
+            const auto parameters = parseStudyParameters(recalibrationParameters(), registry(),
+                                                         passive, "re-calibration");
+            if (j.at("targets").size() != m_targets.size() ||
+                j.at("parameters").size() != parameters.size())
+                return false;
+            for (std::size_t i = 0; i < m_targets.size(); ++i)
+                if (j["targets"][i].at("key") != m_targets[i].key ||
+                    j["targets"][i].at("value").get<double>() != m_targets[i].value)
+                    return false;
+            std::vector<double> values;
+            for (std::size_t i = 0; i < parameters.size(); ++i) {
+                if (j["parameters"][i].at("name") != parameters[i].name() ||
+                    j["parameters"][i].at("start").get<double>() !=
+                        parameters[i].valueIn(registry(), passive))
+                    return false;
+                values.push_back(j["parameters"][i].at("value").get<double>());
+            }
+            for (const auto& s : j.at("overlay")) o.calibration.push_back(s.get<std::string>());
+            o.calibrationNote = note(j.at("reached").get<bool>(), worst, values) + ", reused";
+            return true;
+        } catch (const std::exception&) {
+            o.calibration.clear();
+            return false;  // not a fit of ours: fit again
         }
     }
 

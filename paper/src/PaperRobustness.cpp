@@ -342,7 +342,7 @@ std::vector<std::string> drawRobustnessFigures(const std::string& dir,
         "set datafile separator ','\nset datafile columnheaders\nset grid y\n"
         "set style data histograms\nset style histogram clustered gap 1\n"
         "set style fill solid 0.85 border -1\nset boxwidth 0.9\nset xtics rotate by -40 "
-        "font ',9'\nset key outside top center horizontal font ',9'\n";
+        "font ',9'\nset key outside top center horizontal font ',9'\nset rmargin 12\n";
     struct Figure {
         std::string name, title, ylabel, body;
     };
@@ -350,9 +350,9 @@ std::vector<std::string> drawRobustnessFigures(const std::string& dir,
     const std::vector<Figure> figures = {
         {"robustness_force",
          "Peak ring force reduction of m = 0.01, kp = 1 from passive, by variant (the paper: more "
-         "than 64 %)",
+         "than 64 %; bars cut at -100 %, a peak twice the passive one or more)",
          "reduction (%)",
-         "plot " + data +
+         "set yrange [-100:100]\nplot " + data +
              " using 'reduction_cycle_pct':xtic(1) title 'over the cycle' lc rgb "
              "'#1f77b4', '' using 'reduction_closing_pct' title 'closing' lc rgb '#2ca02c', 64 "
              "with "

@@ -182,6 +182,7 @@ void writeTargetFit(const TargetFitResult& r, const std::string& studyFile,
                                 {"value", r.targets[i].value},
                                 {"at_start", r.atStart[i]},
                                 {"at_fit", r.atFit[i]}});
+    for (const auto& s : r.overlay) j["overlay"].push_back(s.text());
     j["reached"] = r.reached();
     j["solver"] = {{"status", r.fit.status},
                    {"iterations", r.fit.iterations},

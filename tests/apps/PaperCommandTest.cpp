@@ -56,3 +56,34 @@ TEST(PaperCommand, WritesTheTableTheComparisonAndTheFigures) {
     EXPECT_NE(fig8.find("set object 1 rect from 0, graph 0 to "), std::string::npos) << fig8;
     EXPECT_NE(fig8.find("'opening'"), std::string::npos);
 }
+
+TEST(PaperCommand, RobustnessWritesTheTableOfStatementsByVariantAndItsFigures) {
+    // every variant and the combinations it singles out, on runs of 0.2 s (the user's --set wins
+    // over a variant's own duration); the table's content is tested in PaperRobustnessTest
+    const fs::path dir = testScratch("handexo_paper_robustness_cli");
+    const CommandResult r = runHandexo("paper --robustness --out " + (dir / "out").string() +
+                                           " --set study.duration=0.2 --jobs 2 --quiet",
+                                       dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const fs::path out = dir / "out/robustness";
+    const std::string csv = readText(out / "robustness.csv");
+    EXPECT_EQ(
+        csv.rfind("statement,baseline,minimum_jerk,constant_speed,four_cycles_40bpm,ring_path,"
+                  "force_10hz,sampled_155hz,sampled_155hz_delay1,sampled_155hz_delay2,"
+                  "coulomb_half,gear_axis_proximal,gear_axis_dorsal,thumb_ring_table2",
+                  0),
+        0u)
+        << csv.substr(0, 300);
+    int rows = 0;
+    for (char c : csv) rows += c == '\n';
+    EXPECT_EQ(rows, 18);  // header and the 17 statements
+    const std::string md = readText(out / "robustness.md");
+    for (const char* part : {"## The variants", "## The statements", "## In short", "## Runs"})
+        EXPECT_NE(md.find(part), std::string::npos) << part;
+    // a variant that moves the passive run was re-calibrated to the baseline's passive numbers
+    EXPECT_TRUE(fs::exists(out / "minimum_jerk/calibration/calibration.xml"));
+    for (const char* fig : {"robustness_force", "robustness_oscillation", "robustness_activation"})
+        EXPECT_TRUE(fs::exists(out / (std::string(fig) + ".png")) &&
+                    fs::file_size(out / (std::string(fig) + ".png")) > 1000)
+            << fig;
+}

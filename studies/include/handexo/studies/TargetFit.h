@@ -62,7 +62,9 @@ struct TargetFitResult {
 TargetFitResult fitSummaryTargets(const ModelSpec& study, const std::string& studyFile,
                                   const TargetFitSettings& settings, const Registry& registry);
 
-/// calibration.xml (the overlay), target_fit.json and report.md into `dir` (created).
+/// calibration.xml (the overlay), target_fit.json (parameters, targets, `overlay`: the settings
+/// as COMPONENT.ATTRIBUTE=VALUE, `reached`, the solver's figures) and report.md into `dir`
+/// (created).
 void writeTargetFit(const TargetFitResult& result, const std::string& studyFile,
                     const std::string& dir);
 
