@@ -100,7 +100,12 @@ void Controller::initState(const Model& model, SimTK::State& state) const {
     k.ring = k.ringAt(-built.getCoordinateValue(state, m_motor->spec().coordinate));
     const ControllerImpl& impl = implOf(built, name());
     impl.setOutputsRead(bindOutputsRead(model));
-    impl.initialize(state, k);
+    try {
+        impl.initialize(state, k);
+    } catch (const std::domain_error& e) {
+        // a law that cannot start from this geometry (the ring on its gear's axis): the model's
+        throw InputError(location(), typeName(), name(), e.what());
+    }
 }
 
 std::vector<BoundOutput> Controller::bindOutputsRead(const Model& model) const {

@@ -387,6 +387,17 @@ TEST(RingAdmittanceController, BadValuesAreRejectedByName) {
     }
 }
 
+TEST(RingAdmittanceController, ARingOnItsGearsAxisIsTheModelsErrorAtTheControllersLine) {
+    // the ring centre on the pin's axis (z): no path for the virtual point to move along
+    std::string xml = rig("", controller("RingAdmittanceController", ""));
+    const std::string station = "ring_location=\"0.03 0 0\"";
+    xml.replace(xml.find(station), station.size(), "ring_location=\"0 0 0.01\"");
+    const std::string error = inputErrorOf(xml);
+    EXPECT_NE(error.find("m.xml:"), std::string::npos) << error;
+    EXPECT_NE(error.find("RingAdmittanceController 'c'"), std::string::npos) << error;
+    EXPECT_NE(error.find("the ring centre lies on its gear's axis"), std::string::npos) << error;
+}
+
 TEST(RingAdmittanceController, IntegratesItsLawWithTheRingForce) {
     // a part too heavy to move: the ring force is the step the deflection gave, constant in
     // ground; with kp = 0 the virtual point runs along the path under it. The Simbody run is
