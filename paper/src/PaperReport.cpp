@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "PaperText.h"
 #include "handexo/base/AtomicFile.h"
 #include "handexo/base/Diagnostics.h"
 #include "handexo/studies/SweepSummary.h"
@@ -17,19 +18,11 @@ namespace handexo {
 
 namespace {
 
-std::string fmt(const char* format, double v) {
-    char buffer[64];
-    std::snprintf(buffer, sizeof buffer, format, v);
-    return buffer;
-}
+using detail::fmt;
+using detail::get;
 
 std::string number(double v) {
     return std::isnan(v) ? "" : fmt("%.15g", v);
-}
-
-double get(const PaperCase& c, const std::string& key) {
-    const auto it = c.summary.find(key);
-    return it == c.summary.end() || !it->is_number() ? NAN : it->get<double>();
 }
 
 // a case that diverged (unstable) or did not finish is not calm

@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "PaperText.h"
 #include "handexo/base/AtomicFile.h"
 #include "handexo/signal/Figures.h"
 
@@ -14,16 +15,8 @@ namespace handexo {
 
 namespace {
 
-std::string fmt(const char* format, double v) {
-    char buffer[64];
-    std::snprintf(buffer, sizeof buffer, format, v);
-    return buffer;
-}
-
-double get(const PaperCase& c, const std::string& key) {
-    const auto it = c.summary.find(key);
-    return it == c.summary.end() || !it->is_number() ? NAN : it->get<double>();
-}
+using detail::fmt;
+using detail::get;
 
 const PaperCase* findCase(const std::vector<PaperCase>& cases, const std::string& mode, double m,
                           double kp) {

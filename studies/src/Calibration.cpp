@@ -203,10 +203,7 @@ CalibrationResult calibrate(const ModelSpec& study, const std::string& studyFile
             if (curves[i]) r[i] = residuals(*curves[i], session, w);
         return r;
     };
-    // every input checked: now the log's folder may be made
-    if (!settings.solver.outputFile.empty())
-        std::filesystem::create_directories(
-            std::filesystem::path(settings.solver.outputFile).parent_path());
+    // every input checked: the solver makes its log's folder
     out.fit = solveLeastSquares(problem, settings.solver);
     out.values = out.fit.x;
 

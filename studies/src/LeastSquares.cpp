@@ -4,6 +4,7 @@
 #include <IpIpoptData.hpp>
 #include <IpTNLP.hpp>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <stdexcept>
 
@@ -315,6 +316,8 @@ LeastSquaresResult solveLeastSquares(const LeastSquaresProblem& problem,
             throw std::invalid_argument("least squares: parameter " + std::to_string(i) +
                                         " starts outside its bounds or has no positive scale");
 
+    const std::filesystem::path logFolder = std::filesystem::path(options.outputFile).parent_path();
+    if (!logFolder.empty()) std::filesystem::create_directories(logFolder);
     Ipopt::SmartPtr<LeastSquaresTnlp> tnlp = new LeastSquaresTnlp(problem, options);
     LeastSquaresResult out;
     out.startCost = tnlp->startCost;

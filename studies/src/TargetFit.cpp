@@ -148,9 +148,6 @@ TargetFitResult fitSummaryTargets(const ModelSpec& study, const std::string& stu
         }
         return r;
     };
-    if (!settings.solver.outputFile.empty())
-        std::filesystem::create_directories(
-            std::filesystem::path(settings.solver.outputFile).parent_path());
     out.fit = solveLeastSquares(problem, settings.solver);
     out.values = out.fit.x;
     out.atFit = summaryValues({out.values}).front();

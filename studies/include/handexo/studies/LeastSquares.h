@@ -33,7 +33,8 @@ struct LeastSquaresOptions {
     double relativeStep = 1e-3;  ///< forward-difference step, times each parameter's scale
     int maxIterations = 30;
     double tolerance = 1e-6;  ///< Ipopt tol on the scaled problem (objective 1 at the start)
-    std::string outputFile;   ///< Ipopt's log (print level 5: it names its version); "" none
+    std::string outputFile;   ///< Ipopt's log (print level 5: it names its version; its folder is
+                              ///< made); "" none
 };
 
 struct ParameterStatistics {
