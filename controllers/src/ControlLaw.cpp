@@ -47,17 +47,23 @@ double RingKinematics::motorAngleClosestTo(const V& x, double near) const {
     return theta;
 }
 
+namespace {
+// the ring centre's arm at zero motor angle, perpendicular to the axis
+V radialArm(const RingKinematics& k) {
+    const V r0 = sub(k.ring, k.centre);
+    return sub(r0, scale(k.axis, dot(k.axis, r0)));
+}
+}  // namespace
+
 double RingKinematics::radius() const {
-    const V r0 = sub(ring, centre);
-    const V radial = sub(r0, scale(axis, dot(axis, r0)));
+    const V radial = radialArm(*this);
     return std::sqrt(dot(radial, radial));
 }
 
 V RingKinematics::tangentAt(double theta) const {
     // d ringAt / d theta = ratio (-radial sin(phi) + (axis x radial) cos(phi)), of length
     // |ratio| rho: its unit vector
-    const V r0 = sub(ring, centre);
-    const V radial = sub(r0, scale(axis, dot(axis, r0)));
+    const V radial = radialArm(*this);
     const double rho = std::sqrt(dot(radial, radial));
     const double phi = ratio * theta, sense = ratio > 0 ? 1.0 : -1.0;
     return scale(add(scale(radial, -std::sin(phi)), scale(cross(axis, radial), std::cos(phi))),

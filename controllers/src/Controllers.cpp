@@ -37,26 +37,26 @@ std::shared_ptr<const AttributeTable> pdAttributes() {
 // AdmittanceController's and RingAdmittanceController's: the same parameters
 template <class S>
 std::shared_ptr<const AttributeTable> admittanceAttributes() {
-    auto t = AttributeTable::forRecord<S>();
+    std::shared_ptr<AttributeTable> t = AttributeTable::forRecord<S>();
     addControllerAttributes<S>(*t);
     // below a milligram the virtual point's x'' = F/m outruns any integrator step; a huge mass
     // only divides (it holds the point where it starts)
-    t->real("m", &S::m)
+    t->real<S>("m", &S::m)
         .unit("kg")
         .bounds(Bounds::closed(1e-6, 1e12))
         .inState()
         .doc("virtual end-effector mass");
-    t->real("c", &S::c)
+    t->real<S>("c", &S::c)
         .unit("N*s/m")
         .bounds(Bounds::closed(0, limits::kDamping))
         .inState()
         .doc("virtual end-effector damping");
-    t->real("kp", &S::kp)
+    t->real<S>("kp", &S::kp)
         .unit("N*m/rad")
         .bounds(Bounds::closed(0, limits::kRotationalStiffness))
         .inState()
         .doc("proportional gain");
-    t->real("kd", &S::kd)
+    t->real<S>("kd", &S::kd)
         .unit("N*m*s/rad")
         .bounds(Bounds::closed(0, limits::kRotationalDamping))
         .inState()

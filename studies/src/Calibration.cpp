@@ -10,6 +10,7 @@
 #include "handexo/base/Diagnostics.h"
 #include "handexo/base/Registry.h"
 #include "handexo/studies/RunBatch.h"
+#include "handexo/studies/StudySettings.h"
 
 namespace handexo {
 
@@ -43,12 +44,6 @@ const ComponentSpec& findMotion(const ModelSpec& study, const std::string& name,
                      name.empty() ? "has no PrescribedCoordinate with shape=\"raised_cosine\" to "
                                     "drive with the session's cycles"
                                   : "has no PrescribedCoordinate '" + name + "' (--motion)");
-}
-
-const ComponentSpec& findStudyElement(const ModelSpec& study, const std::string& file) {
-    for (std::size_t i = 0; i < study.size(); ++i)
-        if (study.at(i).typeName() == "Study") return study.at(i);
-    throw InputError(SourceLocation{file, 0}, "", "", "has no <Study> element");
 }
 
 // the residuals of one run's curves against the session's

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "handexo/base/Diagnostics.h"
 #include "handexo/base/ModelSpec.h"
 #include "handexo/base/PhysicalLimits.h"
 #include "handexo/controllers/Controller.h"
@@ -90,6 +91,12 @@ void checkControllerSamples(const StudySettingsSpec& settings, const Controller&
                   "integrator step)",
                   samples, settings.max_controller_samples);
     throw InputError(controller.location(), controller.typeName(), controller.name(), text);
+}
+
+const ComponentSpec& findStudyElement(const ModelSpec& study, const std::string& file) {
+    for (std::size_t i = 0; i < study.size(); ++i)
+        if (study.at(i).typeName() == StudySettingsSpec::kTypeName) return study.at(i);
+    throw InputError(SourceLocation{file, 0}, "", "", "has no <Study> element");
 }
 
 void setMaxWallTime(ModelSpec& spec, double seconds) {

@@ -10,6 +10,7 @@
 #include "handexo/base/Diagnostics.h"
 #include "handexo/studies/Calibration.h"
 #include "handexo/studies/RunBatch.h"
+#include "handexo/studies/StudySettings.h"
 
 namespace handexo {
 
@@ -29,12 +30,6 @@ std::vector<double> targetValues(const nlohmann::json& summary,
         v.push_back(it->get<double>());
     }
     return v;
-}
-
-const ComponentSpec& studyElement(const ModelSpec& study, const std::string& file) {
-    for (std::size_t i = 0; i < study.size(); ++i)
-        if (study.at(i).typeName() == "Study") return study.at(i);
-    throw InputError(SourceLocation{file, 0}, "", "", "has no <Study> element");
 }
 
 }  // namespace
@@ -89,7 +84,7 @@ TargetFitResult fitSummaryTargets(const ModelSpec& study, const std::string& stu
     std::vector<SweepSetting> fixed;
     if (settings.accuracy > 0)
         fixed.push_back(
-            {studyElement(study, studyFile).name, "accuracy", exactText(settings.accuracy)});
+            {findStudyElement(study, studyFile).name, "accuracy", exactText(settings.accuracy)});
     RunBatchOptions batchOptions;
     batchOptions.jobs = settings.jobs;
     batchOptions.columns = {"time"};  // only the summary is read

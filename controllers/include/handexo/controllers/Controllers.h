@@ -23,25 +23,29 @@ struct PDControllerSpec : SpecOf<PDControllerSpec>, ControllerFields {
 };
 using PDController = ControllerOf<PDControllerSpec, PDLaw>;
 
-/// Virtual end-effector mass driven by the ring force, inverse kinematics, eq. 1.
-struct AdmittanceControllerSpec : SpecOf<AdmittanceControllerSpec>, ControllerFields {
-    static constexpr const char* kTypeName = "AdmittanceController";
+/// The parameters of both admittance laws (AdmittanceLaw, RingAdmittanceLaw).
+struct AdmittanceParameters {
     double m = 0.01;  ///< virtual mass, kg
     double c = 0.01;  ///< virtual damping, N*s/m
     double kp = 1;    ///< N*m/rad
     double kd = 0;    ///< N*m*s/rad
+};
+
+/// Virtual end-effector mass driven by the ring force, inverse kinematics, eq. 1.
+struct AdmittanceControllerSpec : SpecOf<AdmittanceControllerSpec>,
+                                  ControllerFields,
+                                  AdmittanceParameters {
+    static constexpr const char* kTypeName = "AdmittanceController";
 };
 using AdmittanceController = ControllerOf<AdmittanceControllerSpec, AdmittanceLaw>;
 
 /// The admittance controller with the virtual mass on the ring's path, driven by the tangential
 /// ring force (RingAdmittanceLaw: the paper does not say whether its virtual mass moves in 3D or
 /// along the path); the same parameters as AdmittanceController.
-struct RingAdmittanceControllerSpec : SpecOf<RingAdmittanceControllerSpec>, ControllerFields {
+struct RingAdmittanceControllerSpec : SpecOf<RingAdmittanceControllerSpec>,
+                                      ControllerFields,
+                                      AdmittanceParameters {
     static constexpr const char* kTypeName = "RingAdmittanceController";
-    double m = 0.01;  ///< virtual mass, kg
-    double c = 0.01;  ///< virtual damping, N*s/m
-    double kp = 1;    ///< N*m/rad
-    double kd = 0;    ///< N*m*s/rad
 };
 using RingAdmittanceController = ControllerOf<RingAdmittanceControllerSpec, RingAdmittanceLaw>;
 

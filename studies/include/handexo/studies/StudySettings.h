@@ -52,6 +52,8 @@ class ModelSpec;
 /// InputError at the controller when a run of `settings` would take more than its
 /// max_controller_samples samples (duration * sample_rate).
 void checkControllerSamples(const StudySettingsSpec& settings, const Controller& controller);
+/// The study's <Study> element; InputError at `file` when it has none.
+const ComponentSpec& findStudyElement(const ModelSpec& study, const std::string& file);
 /// Sets max_wall_time (s) of every Study of `spec` (the command line's --max-wall-time); a
 /// negative value changes nothing.
 void setMaxWallTime(ModelSpec& spec, double seconds);
