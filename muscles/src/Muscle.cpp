@@ -2,80 +2,57 @@
 
 #include <algorithm>
 
+#include "PathElements.h"
 #include "PathTensionForce.h"
-#include "handexo/base/PhysicalLimits.h"
-#include "handexo/core/Body.h"
 #include "handexo/core/Model.h"
+#include "handexo/muscles/WrapObject.h"
 
 namespace handexo {
 
-std::shared_ptr<const AttributeTable> Muscle::pathPointAttributes() {
-    using P = PathPointSpec;
-    auto t = AttributeTable::forRecord<P>();
-    t->reference<P>("body", &P::body)
-        .required()
-        .refersTo("Body")
-        .doc("body the point is fixed on (or ground)");
-    t->vec3<P>("location", &P::location)
-        .unit("m")
-        .bounds(Bounds::within(limits::kLength))
-        .required()
-        .doc("point in the body frame");
-    return t;
+const std::vector<PathWrapSpec>& Muscle::pathWraps() const {
+    static const std::vector<PathWrapSpec> none;
+    return none;
+}
+
+std::shared_ptr<const AttributeTable> Muscle::pathPointAttributes(PathPointKind kind) {
+    return detail::pathPointTable(kind);
+}
+
+std::shared_ptr<const AttributeTable> Muscle::pathWrapAttributes() {
+    return detail::pathWrapTable();
 }
 
 void Muscle::validate(Diagnostics& diagnostics) const {
-    const auto& points = pathPoints();
-    if (points.size() < 2) {
-        error(diagnostics,
-              "needs at least 2 <PathPoint> children (got " + std::to_string(points.size()) + ")");
-    }
-    for (std::size_t k = 0; k + 1 < points.size(); ++k) {
-        if (points[k].body == points[k + 1].body && points[k].location == points[k + 1].location)
-            diagnostics.error(points[k + 1].where, typeName(), name(),
-                              "PathPoint " + std::to_string(k + 2) + " repeats point " +
-                                  std::to_string(k + 1) + " (a path segment of zero length)");
-    }
+    detail::validatePath(*this, pathPoints(), pathWraps(), diagnostics);
 }
 
 void Muscle::connect(ConnectContext& context) {
-    // each dangling body is reported at its own <PathPoint> line
-    std::vector<std::string> bodies{Body::kGround};
-    for (const Component* c : context.components())
-        if (c->kind() == ComponentKind::Body) bodies.push_back(c->name());
-    const auto& points = pathPoints();
-    for (std::size_t k = 0; k < points.size(); ++k) {
-        const std::string& body = points[k].body;
-        if (std::find(bodies.begin(), bodies.end(), body) != bodies.end()) continue;
-        std::string message =
-            "PathPoint " + std::to_string(k + 1) + ": body '" + body + "' names no Body";
-        if (const Component* other = context.find(body)) {
-            message += " ('" + body + "' is a " + other->typeName() + ")";
-        } else {
-            const std::string guess = closestName(body, bodies);
-            if (!guess.empty()) message += "; did you mean '" + guess + "'?";
-        }
-        context.diagnostics().error(points[k].where, typeName(), name(), message);
-    }
+    detail::PathReferences references =
+        detail::connectPath(*this, pathPoints(), pathWraps(), context);
+    m_wrapObjects = std::move(references.wrapObjects);
+    m_pathJoints = std::move(references.joints);
 }
 
 std::vector<std::string> Muscle::requiredBodies() const {
     std::vector<std::string> bodies;
-    for (const auto& p : pathPoints())
-        if (std::find(bodies.begin(), bodies.end(), p.body) == bodies.end())
-            bodies.push_back(p.body);
+    auto need = [&](const std::string& body) {
+        if (std::find(bodies.begin(), bodies.end(), body) == bodies.end()) bodies.push_back(body);
+    };
+    for (const auto& p : pathPoints()) need(p.body);
+    for (const WrapObject* w : m_wrapObjects)
+        if (w) need(w->parameters().body);
     return bodies;
 }
 
 void Muscle::addToSystem(SystemBuilder& builder) const {
-    MusclePath path = MusclePath::bind(builder, pathPoints());
+    MusclePath path = MusclePath::bind(builder, pathPoints(), pathWraps(), m_wrapObjects);
     auto* impl = new detail::PathTensionImpl(builder.matter(), builder.forces(), std::move(path));
     SimTK::Force::Custom force(builder.forces(), impl);  // the force owns impl
     builder.addForce(name(), force.getForceIndex(), impl);
 }
 
 MusclePath Muscle::bindPath(const Model& model) const {
-    return MusclePath::bind(model.built(), pathPoints());
+    return MusclePath::bind(model.built(), pathPoints(), pathWraps(), m_wrapObjects);
 }
 
 AppliedTension Muscle::bindTension(const Model& model) const {

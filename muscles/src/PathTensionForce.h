@@ -8,11 +8,13 @@
 
 namespace handexo::detail {
 
-/// Applies a tension T (N) along a muscle path: for every segment whose ends lie on different
-/// bodies, the point force T e_k on the start point and -T e_k on the end point (e_k the unit
-/// vector from start to end), so the path's ends are pulled together. T is a discrete variable of
-/// the force subsystem that invalidates Stage::Dynamics; its default is 0 N.
-/// Generalized force on coordinate q: Q = -T dL/dq = r T (r the moment arm).
+/// Applies a tension T (N) along a muscle path, wrapped as MusclePath computes it at the state:
+/// for every straight segment whose ends lie on different bodies, the point force T e_k on the
+/// start point and -T e_k on the end point (e_k the unit vector from start to end), so the
+/// path's ends are pulled together; a wrap's tangent points are points of the wrap's body, and a
+/// moving point adds the generalized force of its own motion on its coordinate (PathForces.h).
+/// T is a discrete variable of the force subsystem that invalidates Stage::Dynamics; its default
+/// is 0 N. Generalized force on coordinate q: Q = -T dL/dq = r T (r the moment arm).
 ///
 /// T may ramp: T(t) = T0 + (T1 - T0) clamp((t - t0) / d, 0, 1), a continuous function of time,
 /// so a study can hand the muscle a new force without restarting the integrator.

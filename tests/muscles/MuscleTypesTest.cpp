@@ -12,15 +12,17 @@
 namespace handexo {
 namespace {
 
-TEST(MuscleTypes, RegistersHillMuscleWithItsPathPoints) {
+TEST(MuscleTypes, RegistersHillMuscleWithItsPathElements) {
     Registry r;
     registerMuscleTypes(r);
     const ComponentType& t = r.get("HillMuscle");
     EXPECT_NE(t.attributes->find("max_isometric_force"), nullptr);
     EXPECT_TRUE(t.attributes->find("pennation_angle")->acceptsDegrees());
     EXPECT_EQ(t.attributes->find("optimal_fiber_length")->unitName(), "m");
-    ASSERT_EQ(t.attributes->childLists().size(), 1u);
-    EXPECT_EQ(t.attributes->childLists()[0].tag, "PathPoint");
+    std::vector<std::string> children;
+    for (const ChildList& c : t.attributes->childLists()) children.push_back(c.tag);
+    EXPECT_EQ(children, (std::vector<std::string>{"PathPoint", "ConditionalPathPoint",
+                                                  "MovingPathPoint", "PathWrap"}));
     EXPECT_THROW(registerMuscleTypes(r), std::logic_error);
 }
 

@@ -57,7 +57,8 @@ TEST(WrapObject, ElementsHoldWhatOpenSimsWrapObjectsHold) {
     EXPECT_NEAR(s.xyz_body_rotation[0], SimTK::Pi / 2, 1e-15);
     EXPECT_EQ(s.quadrant, "-y");
     EXPECT_FALSE(s.active);
-    const auto sphere = std::get<WrapSphere>(model->findComponentAs<WrapObject>("s")->makeSurface());
+    const auto sphere =
+        std::get<WrapSphere>(model->findComponentAs<WrapObject>("s")->makeSurface());
     EXPECT_EQ(sphere.getRadius(), 0.02);
     EXPECT_EQ(sphere.getQuadrant(), WrapQuadrant::NegativeY);
     const auto cylinder =
@@ -67,9 +68,9 @@ TEST(WrapObject, ElementsHoldWhatOpenSimsWrapObjectsHold) {
     EXPECT_EQ(std::get<WrapEllipsoid>(model->findComponentAs<WrapObject>("e")->makeSurface())
                   .getSemiAxes(),
               SimTK::Vec3(0.03, 0.02, 0.01));
-    EXPECT_EQ(
-        std::get<WrapTorus>(model->findComponentAs<WrapObject>("t")->makeSurface()).getOuterRadius(),
-        0.03);
+    EXPECT_EQ(std::get<WrapTorus>(model->findComponentAs<WrapObject>("t")->makeSurface())
+                  .getOuterRadius(),
+              0.03);
 }
 
 TEST(WrapObject, TheFrameIsBodyFixedXyzAtTheTranslationAndItsOutputsAreInGround) {
@@ -96,15 +97,15 @@ TEST(WrapObject, TheFrameIsBodyFixedXyzAtTheTranslationAndItsOutputsAreInGround)
     const BoundOutput orientation = bindOutput(*model, "c.orientation", {}, "", "");
     double quaternion[4];
     orientation.calc(s, quaternion);
-    const SimTK::Rotation R_GW(SimTK::Quaternion(quaternion[0], quaternion[1], quaternion[2],
-                                                 quaternion[3]));
-    EXPECT_TRUE(R_GW.isSameRotationToWithinAngle(SimTK::Rotation(SimTK::Pi / 2, SimTK::ZAxis) *
-                                                     expected,
-                                                 1e-14));
+    const SimTK::Rotation R_GW(
+        SimTK::Quaternion(quaternion[0], quaternion[1], quaternion[2], quaternion[3]));
+    EXPECT_TRUE(R_GW.isSameRotationToWithinAngle(
+        SimTK::Rotation(SimTK::Pi / 2, SimTK::ZAxis) * expected, 1e-14));
 }
 
 TEST(WrapObject, BadDimensionsAndQuadrantsAreReportedAtTheElement) {
-    const std::string message = buildError(withArm(R"(  <WrapTorus name="t" body="arm" inner_radius="0.03" outer_radius="0.02"/>
+    const std::string message = buildError(
+        withArm(R"(  <WrapTorus name="t" body="arm" inner_radius="0.03" outer_radius="0.02"/>
   <WrapSphere name="s" body="arm" radius="0.02" quadrant="+w"/>)"));
     for (const char* expected :
          {"wrap.xml:4: error: WrapTorus 't': inner_radius (the tube, 0.03 m) must be smaller "
@@ -112,8 +113,9 @@ TEST(WrapObject, BadDimensionsAndQuadrantsAreReportedAtTheElement) {
           "wrap.xml:5: error: WrapSphere 's': wrap quadrant must be all, x, +x, -x, y, +y, -y, "
           "z, +z or -z (capitals allowed; missing means all) (got '+w')"})
         EXPECT_NE(message.find(expected), std::string::npos) << expected << "\n" << message;
-    EXPECT_EQ(buildError(withArm(R"(  <WrapCylinder name="c" body="arm" radius="0" length="0.1"/>)")),
-              "wrap.xml:4: error: WrapCylinder 'c': radius must be in (0, 100] m (got 0)");
+    EXPECT_EQ(
+        buildError(withArm(R"(  <WrapCylinder name="c" body="arm" radius="0" length="0.1"/>)")),
+        "wrap.xml:4: error: WrapCylinder 'c': radius must be in (0, 100] m (got 0)");
 }
 
 TEST(WrapObject, ADimensionOutOfBoundsIsReportedOnceByItsBounds) {
@@ -128,7 +130,8 @@ TEST(WrapObject, ADimensionOutOfBoundsIsReportedOnceByItsBounds) {
 }
 
 TEST(WrapObject, AnUnknownBodyIsReportedWithTheClosestName) {
-    const std::string message = buildError(withArm(R"(  <WrapSphere name="s" body="amr" radius="0.02"/>
+    const std::string message =
+        buildError(withArm(R"(  <WrapSphere name="s" body="amr" radius="0.02"/>
   <WrapSphere name="e" body="elbow" radius="0.02"/>)"));
     EXPECT_NE(message.find("wrap.xml:4: error: WrapSphere 's': body 'amr' names no Body; did you "
                            "mean 'arm'?"),

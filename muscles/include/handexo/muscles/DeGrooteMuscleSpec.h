@@ -8,6 +8,7 @@
 #include "handexo/base/ComponentSpec.h"
 #include "handexo/muscles/HillParameters.h"
 #include "handexo/muscles/PathPointSpec.h"
+#include "handexo/muscles/PathWrapSpec.h"
 
 namespace handexo {
 
@@ -21,6 +22,7 @@ struct DeGrooteMuscleSpec : SpecOf<DeGrooteMuscleSpec>, HillParameters {
     double passive_fiber_strain_at_one_norm_force = 0.6;  ///< e0 of the passive curve (-)
     double tendon_strain_at_one_norm_force = 0.049;       ///< eps0 of the tendon curve (-)
     std::vector<PathPointSpec> path_points;               ///< origin, via points, insertion (>= 2)
+    std::vector<PathWrapSpec> path_wraps;                 ///< the wraps, applied in order
 };
 
 }  // namespace handexo

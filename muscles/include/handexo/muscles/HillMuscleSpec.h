@@ -8,6 +8,7 @@
 #include "handexo/base/ComponentSpec.h"
 #include "handexo/muscles/HillParameters.h"
 #include "handexo/muscles/PathPointSpec.h"
+#include "handexo/muscles/PathWrapSpec.h"
 #include "handexo/muscles/ThelenCurves.h"
 
 namespace handexo {
@@ -16,6 +17,7 @@ namespace handexo {
 struct HillMuscleSpec : SpecOf<HillMuscleSpec>, HillParameters, ThelenParameters {
     static constexpr const char* kTypeName = "HillMuscle";
     std::vector<PathPointSpec> path_points;  ///< origin, via points, insertion (>= 2)
+    std::vector<PathWrapSpec> path_wraps;    ///< the wraps, applied in order
 };
 
 }  // namespace handexo

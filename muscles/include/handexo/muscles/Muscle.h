@@ -36,10 +36,14 @@
 /// \endcode
 /// and register it with Registry::add<LinearMuscleSpec, LinearMuscle>(doc, attributes, outputs),
 /// its attribute table holding addPathPoints<LinearMuscleSpec>() (examples/LinearMuscle.cpp).
+/// Its path then takes every kind of point (PathPointSpec.h); it takes `<PathWrap>` children too
+/// when its spec has `std::vector<PathWrapSpec> path_wraps` (PathWrapSpec.h), as HillMuscle's and
+/// DeGrooteMuscle's do.
 
 #include <cmath>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "handexo/base/Component.h"
@@ -48,15 +52,20 @@
 #include "handexo/muscles/AppliedTension.h"
 #include "handexo/muscles/MusclePath.h"
 #include "handexo/muscles/PathPointSpec.h"
+#include "handexo/muscles/PathWrapSpec.h"
 
 namespace handexo {
+
+class WrapObject;
 
 class Muscle : public Component {
 public:
     ComponentKind kind() const final { return ComponentKind::Muscle; }
 
-    /// The path's points, origin first, insertion last.
+    /// The path's points of every kind in file order, origin first, insertion last.
     virtual const std::vector<PathPointSpec>& pathPoints() const = 0;
+    /// The path's wraps in file order (none unless the spec has `path_wraps`).
+    virtual const std::vector<PathWrapSpec>& pathWraps() const;
     /// The muscle's force scale F0, N (the viewer's colour scale, summaries).
     virtual double getMaxIsometricForce() const = 0;
 
@@ -69,11 +78,16 @@ public:
                                double activation) const = 0;
 
     // the path, the same for every muscle model (a type that overrides these calls them)
-    /// At least two points; no segment of zero length.
+    /// At least two points always in the path; no segment of zero length between fixed points;
+    /// conditional ranges, moving points' functions, wrap methods and ranges (each at its line).
     void validate(Diagnostics& diagnostics) const override;
-    /// Every PathPoint's body names a Body (reported at the PathPoint's line).
+    /// Every point's body names a Body, every coordinate a point reads exists, every PathWrap
+    /// names a wrap object (each reported at its element's line, with a did-you-mean).
     void connect(ConnectContext& context) override;
+    /// The points' bodies and (once connected) the wrap objects' bodies.
     std::vector<std::string> requiredBodies() const override;
+    /// The joints that create the coordinates the points read (once connected).
+    std::vector<std::string> requiredComponents() const override { return m_pathJoints; }
     /// One Force::Custom pulling the path with the State-held tension (0 N by default).
     void addToSystem(SystemBuilder& builder) const override;
 
@@ -103,9 +117,24 @@ public:
 
     /// Declares the outputs every muscle has (see the file comment) in `table`.
     static void addOutputs(OutputTable& table);
-    /// The attribute table of a <PathPoint> child.
-    static std::shared_ptr<const AttributeTable> pathPointAttributes();
+    /// The attribute table of a <PathPoint>, <ConditionalPathPoint> or <MovingPathPoint> child.
+    static std::shared_ptr<const AttributeTable> pathPointAttributes(
+        PathPointKind kind = PathPointKind::Fixed);
+    /// The attribute table of a <PathWrap> child.
+    static std::shared_ptr<const AttributeTable> pathWrapAttributes();
+
+private:
+    std::vector<const WrapObject*> m_wrapObjects;  // connect(): the object each PathWrap names
+    std::vector<std::string> m_pathJoints;         // connect(): joints of the points' coordinates
 };
+
+namespace detail {
+/// Whether spec S has `std::vector<PathWrapSpec> path_wraps`.
+template <class S, class = void>
+struct HasPathWraps : std::false_type {};
+template <class S>
+struct HasPathWraps<S, std::void_t<decltype(&S::path_wraps)>> : std::true_type {};
+}  // namespace detail
 
 /// Base of a muscle type whose spec `Spec` has `std::vector<PathPointSpec> path_points` and
 /// `double max_isometric_force` (N).
@@ -116,14 +145,35 @@ public:
     const std::vector<PathPointSpec>& pathPoints() const override {
         return this->spec().path_points;
     }
+    const std::vector<PathWrapSpec>& pathWraps() const override {
+        if constexpr (detail::HasPathWraps<Spec>::value)
+            return this->spec().path_wraps;
+        else
+            return Muscle::pathWraps();
+    }
     double getMaxIsometricForce() const override { return this->spec().max_isometric_force; }
 };
 
-/// Adds the `<PathPoint>` children of a muscle spec S (member `path_points`) to `table`.
+/// Adds the children of a muscle spec S's path to `table`: `<PathPoint>`,
+/// `<ConditionalPathPoint>` and `<MovingPathPoint>` into its `path_points` in file order, and
+/// `<PathWrap>` into its `path_wraps` when S has one.
 template <class S>
 void addPathPoints(AttributeTable& table) {
-    table.children<S, PathPointSpec>("PathPoint", &S::path_points, Muscle::pathPointAttributes(),
-                                     "a point of the path: origin first, insertion last");
+    using K = PathPointKind;
+    const auto add = [&](K kind, const char* doc) {
+        table.children<S, PathPointSpec, K>(pathPointTag(kind), &S::path_points,
+                                            &PathPointSpec::kind, kind,
+                                            Muscle::pathPointAttributes(kind), doc);
+    };
+    add(K::Fixed,
+        "a point fixed on a body; the points in file order, origin first, insertion last");
+    add(K::Conditional,
+        "a point fixed on a body, in the path while a coordinate lies in a range (a via point)");
+    add(K::Moving,
+        "a point whose location on its body is x(q1), y(q2), z(q3): three <Function> children");
+    if constexpr (detail::HasPathWraps<S>::value)
+        table.children<S, PathWrapSpec>("PathWrap", &S::path_wraps, Muscle::pathWrapAttributes(),
+                                        "a wrap object the path wraps over; applied in file order");
 }
 
 }  // namespace handexo

@@ -59,6 +59,7 @@
 #include "handexo/muscles/WrapResult.h"
 #include "handexo/muscles/WrapSphere.h"
 #include "handexo/muscles/WrapTorus.h"
+#include "handexo/muscles/WrappedPointKind.h"
 
 namespace handexo {
 
@@ -82,9 +83,6 @@ struct PathWrap {
     std::optional<PathPointRange> range;  ///< the points it applies to; all when empty
     WrapMemory memory;  ///< what this wrap returned in WrappedPath::memory last time
 };
-
-/// What a point of the wrapped path is.
-enum class WrappedPointKind { PathPoint, TangentPoint1, SurfacePoint, TangentPoint2 };
 
 /// A point of the wrapped path.
 struct WrappedPoint {
