@@ -164,5 +164,28 @@
   <CoordinateSpringDamper name="thumb_mcp_passive" coordinate="thumb_mcp_flexion" damping="0.001"/>
   <CoordinateSpringDamper name="thumb_ip_passive" coordinate="thumb_ip_flexion" damping="0.0001"/>
 
+  <!-- ==== thumb joint limits [E] ===========================================================
+       Without them the thumb's IP joint folds to 127.6 deg in every shipped study (the distal
+       phalanx falls under gravity, 0.2 mN m, against 0.1 mN m s/rad of damping only), against its
+       declared range of -25..75 deg. No measured end-of-range stiffness of the thumb was found in
+       the references; each thumb coordinate gets an OpenSim CoordinateLimitForce whose spring
+       starts 5 deg inside each end of the declared range and reaches its full stiffness at the
+       end (transition 5 deg), so that no shipped study leaves a declared range: 0.5 N m/rad at
+       the CMC (which carries the whole thumb), 0.2 N m/rad at the MCP and IP. No damping beyond
+       the spring-dampers above. (OpenSim puts the limits at the range's ends and the transition
+       beyond them; here the transition lies inside the range.) -->
+  <CoordinateLimitForce name="cmc_flexion_limit" coordinate="cmc_flexion"
+                        lower_limit="-0.6981317" upper_limit="0.1745329" transition="0.0872665"
+                        lower_stiffness="0.5" upper_stiffness="0.5" damping="0"/>  <!-- -40..10 deg -->
+  <CoordinateLimitForce name="cmc_abduction_limit" coordinate="cmc_abduction"
+                        lower_limit="-0.3490659" upper_limit="0.3490659" transition="0.0872665"
+                        lower_stiffness="0.5" upper_stiffness="0.5" damping="0"/>  <!-- -20..20 deg -->
+  <CoordinateLimitForce name="thumb_mcp_flexion_limit" coordinate="thumb_mcp_flexion"
+                        lower_limit="-0.6108652" upper_limit="0.6981317" transition="0.0872665"
+                        lower_stiffness="0.2" upper_stiffness="0.2" damping="0"/>  <!-- -35..40 deg -->
+  <CoordinateLimitForce name="thumb_ip_flexion_limit" coordinate="thumb_ip_flexion"
+                        lower_limit="-0.3490659" upper_limit="1.2217305" transition="0.0872665"
+                        lower_stiffness="0.2" upper_stiffness="0.2" damping="0"/>  <!-- -20..70 deg -->
+
   <include file="hand_muscles.xml"/>
 </handexo>
