@@ -4,6 +4,7 @@
 handexo_add_library(NAME viewer SIMBODY_PCH
     SOURCES
         src/ChildProcess.cpp
+        src/DrawnPath.cpp
         src/MeshFile.cpp
         src/RunReplay.cpp
         src/SceneShapes.cpp

@@ -121,7 +121,11 @@ TEST(ViewerData, MusclePointsGiveTheRunsPathLengths) {
             const double own = r.model->findComponentAs<HillMuscle>(m["name"].get<std::string>())
                                    ->bindPath(*r.model)
                                    .calcLength(s);
-            EXPECT_LT(std::abs(length - own), 1e-9) << m["name"] << " at frame " << frame;
+            // exact over straight segments; over a wrap's surface the drawn points lie at most
+            // 5 deg apart, so their chords fall short of the arc by at most 3.2e-4 of it (the
+            // hand's wrapped arcs are under 3 mm); the page's points are rounded to 0.1 nm
+            EXPECT_LE(length, own + 1e-8) << m["name"] << " at frame " << frame;
+            EXPECT_GT(length, own - 1e-6) << m["name"] << " at frame " << frame;
             offset += n;
         }
     }

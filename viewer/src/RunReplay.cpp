@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "DrawnPath.h"
 #include "handexo/base/Diagnostics.h"
 #include "handexo/base/XmlModel.h"
 #include "handexo/core/Body.h"
@@ -64,7 +65,7 @@ ViewerModelInfo calcViewerModelInfo(const Model& model, const Table& timeseries)
     for (const Muscle* m : model.componentsOf<Muscle>()) {
         ViewerModelInfo::Muscle muscle;
         muscle.name = m->name();
-        muscle.points = int(m->pathPoints().size());
+        muscle.points = detail::drawnPointCount(*m);
         muscle.maxIsometricForce = m->getMaxIsometricForce();
         // a flexor of the driven coordinate pulls it positive (as the study's summary groups it)
         const int arm = timeseries.find("moment_arm_" + m->name() + "_" + driven);
@@ -92,8 +93,11 @@ ViewerRun replayRun(const RunSource& source, const ViewerModelInfo& info,
     std::vector<const BodyFrame*> bodies;
     for (const auto& name : info.bodies) bodies.push_back(&built.frame(name));
     std::vector<MusclePath> paths;
-    for (const auto& m : info.muscles)
+    std::vector<int> drawn;  // points drawn of each muscle in every frame
+    for (const auto& m : info.muscles) {
         paths.push_back(model.findComponentAs<Muscle>(m.name)->bindPath(model));
+        drawn.push_back(m.points);
+    }
     std::vector<RingBushing::Handle> rings;
     for (const auto& r : info.rings)
         rings.push_back(model.findComponentAs<RingBushing>(r.name)->bind(model));
@@ -112,10 +116,9 @@ ViewerRun replayRun(const RunSource& source, const ViewerModelInfo& info,
             for (int i = 0; i < 3; ++i) run.bodyPoses.push_back(X_GB.p()[i]);
             for (int i : {1, 2, 3, 0}) run.bodyPoses.push_back(q[i]);
         }
-        for (const MusclePath& path : paths) {
-            path.calcGeometry(state, geometry, false);
-            for (const Vec3& p : geometry.points)
-                run.musclePoints.insert(run.musclePoints.end(), p.begin(), p.end());
+        for (std::size_t i = 0; i < paths.size(); ++i) {
+            paths[i].calcGeometry(state, geometry, false);
+            detail::appendDrawnPoints(geometry, drawn[i], run.musclePoints);
         }
         for (const RingBushing::Handle& ring : rings) {
             const Vec3 c = ring.ringCentreInGround(state);

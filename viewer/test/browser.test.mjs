@@ -56,10 +56,13 @@ test('the scene holds what the model holds', () => {
     const c = single.counts;
     assert.equal(c.bodies, model.bodies.length);
     assert.equal(c.muscles, model.muscles.length);
-    // a tube segment between each two path points of each muscle, as the run's model file has them
+    // a tube of segments between the points drawn of each muscle, as the run's model file has
+    // them: its path points, and for each of its wraps two tangent points and 24 surface points
+    // (viewer/src/DrawnPath.h)
     const xml = readFileSync(join(run, 'model.xml'), 'utf8');
-    const points = (xml.match(/<PathPoint /g) || []).length;
-    assert.equal(c.muscleSegments, points - model.muscles.length);
+    const points = (xml.match(/<(PathPoint|ConditionalPathPoint|MovingPathPoint) /g) || []).length;
+    const wraps = (xml.match(/<PathWrap /g) || []).length;
+    assert.equal(c.muscleSegments, points + 26 * wraps - model.muscles.length);
     assert.equal(c.rings, model.forces.filter((f) => f.type === 'RingBushing').length);
 });
 

@@ -25,7 +25,7 @@ struct ViewerModelInfo {
     std::vector<std::string> bodies;  ///< every Body component, followers included
     struct Muscle {
         std::string name;
-        int points = 0;                ///< path points
+        int points = 0;                ///< points drawn of its path in every frame (src/DrawnPath.h)
         std::string group;             ///< "flexor", "extensor" or "" (moment arm sign)
         double maxIsometricForce = 0;  ///< F0, N
     };
@@ -43,7 +43,7 @@ struct ViewerRun {
     std::vector<double> time;  ///< s, one a frame
     /// frames x bodies x 7: p_GB (m) then R_GB as (x, y, z, w)
     std::vector<double> bodyPoses;
-    /// frames x (all muscles' points, in muscle order) x 3: path points in G, m
+    /// frames x (all muscles' points, in muscle order) x 3: drawn path points in G, m
     std::vector<double> musclePoints;
     /// frames x rings x 3: the ring centre in G (m), and the force of the finger on the ring in
     /// G (N), from the ring bushing at the replayed state
