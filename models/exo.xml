@@ -85,8 +85,8 @@
   </GearTrain>
 
   <!-- The servo: stall torque 4.1 N m at 12 V [C, XM430-W350]. Its damping when back-driven
-       is calibrated so that the passive run's peak ring force is 1.44 N, slightly under the
+       is calibrated (with Lee's wraps) so that the passive run's peak ring force is 1.4386 N, slightly under the
        paper's 1.45 N (models/README.md); no Coulomb friction. -->
-  <Motor name="motor" coordinate="motor_angle" torque_limit="4.1" damping="0.104"
+  <Motor name="motor" coordinate="motor_angle" torque_limit="4.1" damping="0.1066"
          coulomb_friction="0"/>
 </handexo>

@@ -7,7 +7,7 @@
      x: along the phalanx (the soft sliding direction), y and z lateral. Positions in the exo part
      frames (see exo.xml for E); they follow from the hand geometry [E]:
        index ring: on the proximal phalanx's joint axis 33 mm distal of the MCP centre (calibrated
-         so that the motor turns 13.8 deg, slightly under the paper's 14; models/README.md), i.e.
+         with Lee's wraps, x = 0.05801 in the proximal phalanx frame, so that the motor turns 13.8 deg, slightly under the paper's 14; models/README.md), i.e.
          (0.009323, -0.060229, 0.009276) in the hand frame; x along MCP->PIP.
        thumb ring: midway along the thumb's proximal phalanx, (0.0313, -0.0145, -0.0356) in the
          hand frame; x along thumb MCP->IP.
@@ -24,7 +24,7 @@
   <include file="exo.xml"/>
 
   <RingBushing name="index_ring" ring_body="index_part" finger_body="proximal_phalanx"
-               ring_location="0.05803 0.01006 -0.00598" ring_orientation_deg="0 -10.0 10.14"
+               ring_location="0.05801 0.01006 -0.00598" ring_orientation_deg="0 -10.0 10.14"
                stiffness="500 10000 10000" damping="80 200 200"/>
   <RingBushing name="thumb_ring" ring_body="thumb_part" finger_body="thumb_proximal"
                ring_location="0.012303 0.032033 -0.038862" ring_orientation_deg="0 21.3 26.72"

@@ -6,11 +6,13 @@
      Points the Lee model puts on the humerus, ulna, radius (EDCpt at pro_sup = 0), lunate or
      capitate are on `hand` here, moved into the secondmc frame by the zero-pose offsets of
      section 1.1 [D]; each such point keeps its Lee body and coordinates in a comment. Finger
-     points are on the phalanges in Lee's own body frames. Straight segments only: no wrap
-     objects and no conditional via points. The Lee via points are dense around the MCP, and the
-     straight-line moment arms over MCP 0..25 deg are the sanity range of section 4.1 (wrapping
-     over the Lee `2ndmcp` ellipsoid would add to the flexors' arms). Beyond about 40 deg of MCP
-     flexion a straight extensor segment may cut the metacarpal head: check before using.
+     points are on the phalanges in Lee's own body frames. Each muscle wraps over Lee's wrap
+     objects as Lee's file has it (its PathWraps, methods and ranges; the objects below, section
+     3.1) [C]. Wrapping changes the moment arms about the MCP at 0 / 25 deg (mm, without -> with):
+     FDP 6.78 -> 8.01 / 9.90 -> 9.90, FDI_radial 3.57 -> 3.77 / 4.99 -> 5.75; FDS, EDC and EI
+     keep the straight-line ones of section 4.1 over MCP 0..25 deg (their wraps touch their
+     paths there, if at all, only proximal of the MCP, adding length: EDC +0.08 mm). The FDI ulnar head, which Lee's model lacks, has
+     none.
 
      PARAMETERS. Thelen 2003 curves with the Lee legacy defaults (section 2.1; HillMuscle's
      defaults: fmax_tendon_strain 0.033, fmax_muscle_strain 0.6, kshape_active 0.5,
@@ -20,6 +22,34 @@
      OPERATING RANGE (rigid tendon, PIP = DIP = 0, thumb at zero): every muscle is taut over MCP
      0..25 deg with a normalised fibre length of 0.93-1.43 (tests/muscles check 0.5..1.5). -->
 <handexo version="1">
+
+  <!-- WRAP OBJECTS. Lee's seven wrap objects of the index muscles (S1 section 3.1) [C]: size,
+       xyz_body_rotation and quadrant as in the Lee file. The four on Lee's lunate are on `hand`
+       here, their translation moved into the secondmc frame by the lunate's zero-pose offset
+       (-0.018677, 0.052674, -0.007359) of section 1.1 [D] (the wrist's frames are parallel at
+       zero, so the rotation is kept); Lee's translation in the lunate is in each comment. -->
+  <WrapEllipsoid name="FDS_wrap" body="hand" dimensions="0.025 0.013 0.012"
+                 xyz_body_rotation="0.00837758 -0.08168141 -0.01710423"
+                 translation="-0.017477 0.046974 -0.007659" quadrant="-z"/>  <!-- lunate 0.0012 -0.0057 -0.0003 -->
+  <WrapEllipsoid name="FDP_wrap" body="hand" dimensions="0.025 0.013 0.012"
+                 xyz_body_rotation="-1.46747284 -0.19460421 0.12182398"
+                 translation="-0.020877 0.045774 -0.004159" quadrant="y"/>  <!-- lunate -0.0022 -0.0069 0.0032 -->
+  <WrapEllipsoid name="Extensor_ellipse" body="hand" dimensions="0.05 0.02 0.013"
+                 xyz_body_rotation="-0.25080381 0.28553587 0.23282692"
+                 translation="-0.017977 0.039174 -0.002659" quadrant="z"/>  <!-- lunate 0.0007 -0.0135 0.0047 -->
+  <WrapTorus name="EDCI_wrap" body="hand" inner_radius="0.009" outer_radius="0.012"
+             xyz_body_rotation="1.69768176 0.08970992 0.00767945"
+             translation="-0.009677 0.037774 0.013741"/>  <!-- lunate 0.009 -0.0149 0.0211 -->
+  <WrapEllipsoid name="mcp2_wrap" body="hand" dimensions="0.005 0.005 0.0065"
+                 xyz_body_rotation="0.84927721 -1.33552594 1.33814394"
+                 translation="0.0058 -0.0294 0.0007" quadrant="-x"/>  <!-- Lee's 2ndmcp -->
+  <WrapCylinder name="pip2_wrap" body="proximal_phalanx" radius="0.004" length="0.01"
+                xyz_body_rotation="0.74193947 -1.47393055 0.70965087"
+                translation="0.0075 -0.0407 0.0061"/>  <!-- Lee's Secondpm -->
+  <WrapCylinder name="dip2_wrap" body="middle_phalanx" radius="0.003" length="0.01"
+                xyz_body_rotation="0.50178216 -1.41301856 0.64734262"
+                translation="0.0036 -0.0243 0.0003" quadrant="x"/>  <!-- Lee's Secondmd -->
+
   <!-- extensor digitorum communis, index slip (EDC2) [C]. -->
   <HillMuscle name="EDC" max_isometric_force="18.26" optimal_fiber_length="0.0700"
               tendon_slack_length="0.3220" pennation_angle="0.05236">
@@ -32,6 +62,9 @@
     <PathPoint body="middle_phalanx" location="0.00186 -0.0001 0.00741"/>
     <PathPoint body="middle_phalanx" location="0.00283 -0.02489 0.00482"/>
     <PathPoint body="distal_phalanx" location="-0.00048 -0.00562 0.00345"/>
+    <PathWrap wrap="EDCI_wrap" range="3 4"/>
+    <PathWrap wrap="pip2_wrap" range="6 7"/>
+    <PathWrap wrap="dip2_wrap" range="8 9"/>
   </HillMuscle>
 
   <!-- extensor indicis (EIP) [C]. -->
@@ -47,6 +80,9 @@
     <PathPoint body="middle_phalanx" location="0.00115 -0.00899 0.00597"/>
     <PathPoint body="middle_phalanx" location="0.00294 -0.02043 0.00377"/>
     <PathPoint body="distal_phalanx" location="0.00264 -0.01233 0.00266"/>
+    <PathWrap wrap="Extensor_ellipse" method="hybrid"/>
+    <PathWrap wrap="pip2_wrap" range="7 8"/>
+    <PathWrap wrap="dip2_wrap" range="9 10"/>
   </HillMuscle>
 
   <!-- flexor digitorum superficialis, index slip (FDS2) [C]. -->
@@ -60,6 +96,8 @@
     <PathPoint body="proximal_phalanx" location="0.00132 -0.00841 -0.01201"/>
     <PathPoint body="proximal_phalanx" location="0.00635 -0.03433 0.00061"/>
     <PathPoint body="middle_phalanx" location="-0.00024 -0.00881 -0.00408"/>
+    <PathWrap wrap="FDS_wrap" method="hybrid"/>
+    <PathWrap wrap="mcp2_wrap" method="hybrid"/>
   </HillMuscle>
 
   <!-- flexor digitorum profundus, index slip (FDP2) [C]. -->
@@ -75,6 +113,8 @@
     <PathPoint body="middle_phalanx" location="0.00061 -0.00881 -0.00584"/>
     <PathPoint body="middle_phalanx" location="0.00432 -0.01962 -0.00352"/>
     <PathPoint body="distal_phalanx" location="-0.0007 -0.00562 -0.00399"/>
+    <PathWrap wrap="FDP_wrap" method="hybrid"/>
+    <PathWrap wrap="mcp2_wrap" method="hybrid"/>
   </HillMuscle>
 
   <!-- First dorsal interosseous, radial head (Lee RI2). Lee's own RI2 parameters are FDS2's
@@ -91,6 +131,8 @@
     <PathPoint body="hand" location="-0.00407 -0.00025 -0.00479"/>
     <PathPoint body="hand" location="0.00907 -0.01995 -0.00488"/>
     <PathPoint body="proximal_phalanx" location="0.00704 -0.00672 -0.00015"/>
+    <PathWrap wrap="FDS_wrap" method="hybrid"/>
+    <PathWrap wrap="mcp2_wrap" method="hybrid"/>
   </HillMuscle>
 
   <!-- First dorsal interosseous, ulnar head: the paper's addition, "from the proximal half of

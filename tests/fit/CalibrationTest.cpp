@@ -69,7 +69,7 @@ TEST(Calibration, RecoversTheMotorDampingRingStationAndMcpRangeOfASession) {
     ASSERT_EQ(session.cycles, 3);
     EXPECT_NEAR(session.cycleDuration, 1.0, 0.01);
 
-    // from the shipped values (0.104, 0.05803 m, 25 deg)
+    // from the shipped values (0.1066, 0.05801 m, 25 deg)
     CalibrationSettings settings;
     settings.parameters =
         parseStudyParameters("motor.damping,index_ring.ring_location.x", r, study, "--fit");
@@ -134,7 +134,7 @@ TEST(Calibration, ReportsTwoParametersTheSessionCannotTellApart) {
     EXPECT_GT(std::abs(result.fit.statistics.correlation(0, 1)), 0.95)
         << result.fit.statistics.correlation;
     // the sum is what the session fixes: the shipped value
-    EXPECT_NEAR(result.values[0] + result.values[1], 0.104, 0.005);
+    EXPECT_NEAR(result.values[0] + result.values[1], 0.1066, 0.005);
     const fs::path out = fs::temp_directory_path() / "handexo_calibration_apart" / "out";
     std::vector<std::string> warnings;
     writeCalibration(result, r, out.string(), warnings);

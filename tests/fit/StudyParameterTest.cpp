@@ -29,7 +29,7 @@ TEST(StudyParameter, ReadsRangesFromTheAttributeTableOrTheText) {
     EXPECT_EQ(d.name(), "motor.damping");
     EXPECT_EQ(d.lower, 0);
     EXPECT_EQ(d.upper, limits::kRotationalDamping);  // the table's bounds: physical limits
-    EXPECT_DOUBLE_EQ(d.valueIn(types(), passive()), 0.104);
+    EXPECT_DOUBLE_EQ(d.valueIn(types(), passive()), 0.1066);
     const StudyParameter kp =
         parseStudyParameter("motor.damping:0.01..1:log", types(), passive(), "--vary");
     EXPECT_EQ(kp.lower, 0.01);
@@ -44,7 +44,7 @@ TEST(StudyParameter, ReadsRangesFromTheAttributeTableOrTheText) {
         parseStudyParameter("index_ring.ring_location.x", types(), passive(), "--fit");
     EXPECT_EQ(x.element, 0);
     EXPECT_EQ(x.name(), "index_ring.ring_location.x");
-    EXPECT_DOUBLE_EQ(x.valueIn(types(), passive()), 0.05803);
+    EXPECT_DOUBLE_EQ(x.valueIn(types(), passive()), 0.05801);
 }
 
 TEST(StudyParameter, SettingsMergeElementsAndReadBackExactly) {

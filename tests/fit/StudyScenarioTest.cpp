@@ -16,7 +16,7 @@ TEST(StudyScenario, AnOverlayFileBecomesTheEditsItMakes) {
     const std::string overlay = test::writeTempFile(
         "handexo_scenario", "stiff.xml",
         test::modelXml("<set parameter=\"index_ring.stiffness\" value=\"1000 20000 20000\"/>\n"
-                       "<set parameter=\"motor.damping\" value=\"0.104\"/>\n"
+                       "<set parameter=\"motor.damping\" value=\"0.1066\"/>\n"
                        "<set parameter=\"mcp_motion.period\" value=\"2\"/>"));
     const StudyScenario s = readScenarioFile(overlay, study, r);
     EXPECT_EQ(s.name, "stiff");

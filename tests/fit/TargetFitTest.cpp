@@ -40,7 +40,7 @@ nlohmann::json summaryWith(ModelSpec study, const std::vector<StudyEdit>& edits,
 
 TEST(TargetFit, RecoversTheDampingAndRingStationThatGaveTheTargets) {
     // round trip: the summary of a run with known damping and station are the targets; the fit
-    // starts from the shipped values (0.104 N m s/rad, 0.05803 m) and must find them again
+    // starts from the shipped values (0.1066 N m s/rad, 0.05801 m) and must find them again
     const Registry r = allTypes();
     const ModelSpec study = shortPassive(r);
     const double damping = 0.09, station = 0.0560;
@@ -61,7 +61,7 @@ TEST(TargetFit, RecoversTheDampingAndRingStationThatGaveTheTargets) {
     EXPECT_NEAR(fit.values[0], damping, 0.01 * damping);
     EXPECT_NEAR(fit.values[1], station, 0.002 * station);
     // the start is where the study file puts it, and it misses the targets
-    EXPECT_DOUBLE_EQ(fit.start[0], 0.104);
+    EXPECT_DOUBLE_EQ(fit.start[0], 0.1066);
     EXPECT_FALSE(std::abs(fit.atStart[0] / settings.targets[0].value - 1) < 1e-3);
     std::cout << fit.runs << " runs, " << fit.fit.iterations << " iterations, " << fit.wallSeconds
               << " s: damping " << fit.values[0] << ", station " << fit.values[1] << "\n";

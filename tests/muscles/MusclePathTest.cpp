@@ -9,6 +9,7 @@
 #include "MuscleTestSupport.h"
 #include "handexo/muscles/HillMuscle.h"
 #include "handexo/muscles/MusclePath.h"
+#include "handexo/muscles/WrapObjectTypes.h"
 
 namespace handexo {
 namespace {
@@ -77,14 +78,25 @@ SimTK::State poseState(const Model& model, const std::map<std::string, double>& 
     return s;
 }
 
+// Whether a muscle's path wraps over an ellipsoid: there its length is the polyline of a plane
+// section, not a geodesic, so it is not stationary in the tangent points and the moment arm (the
+// force's, OpenSim's) differs from -dL/dq (docs/wrapping-notes.md, "Not a geodesic")
+bool wrapsOverAnEllipsoid(const Model& model, const Muscle& muscle) {
+    for (const PathWrapSpec& w : muscle.pathWraps())
+        if (model.findComponentAs<WrapEllipsoidObject>(w.wrap)) return true;
+    return false;
+}
+
 TEST(MusclePath, MomentArmsAreMinusTheDerivativeOfTheLength) {
     // central differences of L(q), h = 1e-6 rad; agreement to 1e-6 relative, with a floor of
-    // 1e-9 m absolute for arms below 1 mm
+    // 1e-9 m absolute for arms below 1 mm; to 0.1 mm over an ellipsoid (Lee's 2ndmcp, 5 x 5 x
+    // 6.5 mm: FDP and FDI_radial, measured 62 um at most on arms of 1-8 mm over these poses)
     const Registry r = test::muscleRegistry();
     const auto model = test::loadHand(r);
     const double h = 1e-6;
     for (const HillMuscle* muscle : model->componentsOf<HillMuscle>()) {
         const MusclePath path = muscle->bindPath(*model);
+        const bool overEllipsoid = wrapsOverAnEllipsoid(*model, *muscle);
         for (const auto& pose : handPoses()) {
             SimTK::State s = poseState(*model, pose);
             PathGeometry g;
@@ -102,7 +114,8 @@ TEST(MusclePath, MomentArmsAreMinusTheDerivativeOfTheLength) {
                 const double numeric = -(ahead - behind) / (2 * h);
                 const int i = path.findCoordinate(c.name);
                 const double exact = i < 0 ? 0.0 : g.momentArms[i];
-                EXPECT_NEAR(exact, numeric, 1e-6 * std::max(std::abs(exact), 1e-3))
+                EXPECT_NEAR(exact, numeric,
+                            overEllipsoid ? 1e-4 : 1e-6 * std::max(std::abs(exact), 1e-3))
                     << muscle->name() << " about " << c.name;
                 // a coordinate the path does not span does not change its length at all
                 if (i < 0) {

@@ -40,8 +40,8 @@ TEST(MuscleTypes, HandModelBuildsWithItsJointsAndMuscles) {
                                                      "dip_flexion", "cmc_flexion", "cmc_abduction",
                                                      "thumb_mcp_flexion", "thumb_ip_flexion"}));
     // gravity along the hand's -x (the gear axes, parallel to the MCP flexion axis)
-    // the forces: gravity and the four damped thumb joints
-    ASSERT_EQ(summary["forces"].size(), 5u);
+    // the forces: gravity, the four damped thumb joints and their four limits
+    ASSERT_EQ(summary["forces"].size(), 9u);
     const auto* g = model->spec().findAs<GravitySpec>("gravity");
     ASSERT_NE(g, nullptr);
     EXPECT_EQ(g->acceleration, (Vec3{-9.80665, 0, 0}));

@@ -50,6 +50,7 @@ ModelSpec withDeGrooteMuscles(const ModelSpec& spec) {
         d.pennation_angle = hill->pennation_angle;
         d.max_contraction_velocity = hill->max_contraction_velocity;
         d.path_points = hill->path_points;
+        d.path_wraps = hill->path_wraps;
         out.add(std::move(d));
     }
     out.sourceFile = spec.sourceFile;
@@ -72,7 +73,7 @@ TEST(HybridStudy, WritesTheDocumentedColumns) {
                             "oscillation_index", "load_sharing_failures", "wall_time_s"})
         EXPECT_TRUE(run.summary.contains(key)) << key;
     EXPECT_EQ(run.summary["parameters"]["controller"]["type"], "PassiveController");
-    EXPECT_EQ(run.summary["parameters"]["motor"]["damping"], 0.104);
+    EXPECT_EQ(run.summary["parameters"]["motor"]["damping"], 0.1066);
     EXPECT_EQ(run.summary["parameters"]["study"]["duration"], 0.3);
     for (const char* stage : {"advance_s", "inverse_dynamics_s", "muscle_state_s", "analyses_s",
                               "record_s", "integrator_steps", "realizations"})

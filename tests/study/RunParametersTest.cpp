@@ -29,7 +29,7 @@ TEST(RunParameters, ReadsTheStateAndTheSettings) {
     EXPECT_EQ(p["controller"]["type"], "AdmittanceController");
     EXPECT_EQ(p["controller"]["m"], 0.5);
     EXPECT_EQ(p["controller"]["kp"], 1.0);
-    EXPECT_EQ(p["motor"]["damping"], 0.104);
+    EXPECT_EQ(p["motor"]["damping"], 0.1066);
     EXPECT_EQ(p["index_ring"]["stiffness"], (std::vector<double>{500, 10000, 10000}));
     EXPECT_EQ(p["load_sharing"]["w"], 50.0);
     EXPECT_EQ(p["load_sharing"]["solver"], "auto");
