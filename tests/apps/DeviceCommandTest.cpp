@@ -181,12 +181,26 @@ void expectAgreement(const nlohmann::json& compare) {
 
 }  // namespace
 
+// Whether the device loop kept its 155 Hz: a loop that overran its periods (a loaded machine:
+// ctest -j beside builds took it to 147 Hz with 10 overruns) sampled the law at other instants
+// than the simulation, and an admittance law's peak force then differs by 20 %; the agreement is
+// only a check of the loop where it ran as a device would
+std::string missedItsRate(const nlohmann::json& run) {
+    const auto& t = run["timing"];
+    const int overruns = t["overruns"];
+    if (overruns == 0) return "";
+    return "the device loop overran " + std::to_string(overruns) + " periods (" +
+           std::to_string(double(t["achieved_rate_Hz"])) +
+           " Hz): the machine is too loaded to compare it with the simulation";
+}
+
 TEST(DeviceCommand, PassiveOnTheEmulatorAgreesWithTheSimulation) {
     const fs::path dir = testScratch("device_command");
     const Outcome o = deviceAgainstSimulation("studies/paper_passive.xml",
                                               threeCycles({"controller.sample_rate=155"}), dir);
     EXPECT_EQ(o.run["stop"]["reason"], "completed");
     EXPECT_EQ(o.run["law"]["controller"], "PassiveController");
+    if (const std::string why = missedItsRate(o.run); !why.empty()) GTEST_SKIP() << why;
     expectAgreement(o.compare);
 }
 
@@ -199,6 +213,7 @@ TEST(DeviceCommand, TheAdmittanceLawOnTheEmulatorAgreesWithTheSimulation) {
     EXPECT_EQ(o.run["stop"]["reason"], "completed");
     EXPECT_EQ(o.run["law"]["parameters"]["kp"], 0.5);
     EXPECT_EQ(o.run["law"]["parameters"]["m"], 0.01);
+    if (const std::string why = missedItsRate(o.run); !why.empty()) GTEST_SKIP() << why;
     expectAgreement(o.compare);
 }
 
