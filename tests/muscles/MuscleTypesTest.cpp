@@ -12,15 +12,17 @@
 namespace handexo {
 namespace {
 
-TEST(MuscleTypes, RegistersHillMuscleWithItsPathPoints) {
+TEST(MuscleTypes, RegistersHillMuscleWithItsPathElements) {
     Registry r;
     registerMuscleTypes(r);
     const ComponentType& t = r.get("HillMuscle");
     EXPECT_NE(t.attributes->find("max_isometric_force"), nullptr);
     EXPECT_TRUE(t.attributes->find("pennation_angle")->acceptsDegrees());
     EXPECT_EQ(t.attributes->find("optimal_fiber_length")->unitName(), "m");
-    ASSERT_EQ(t.attributes->childLists().size(), 1u);
-    EXPECT_EQ(t.attributes->childLists()[0].tag, "PathPoint");
+    std::vector<std::string> children;
+    for (const ChildList& c : t.attributes->childLists()) children.push_back(c.tag);
+    EXPECT_EQ(children, (std::vector<std::string>{"PathPoint", "ConditionalPathPoint",
+                                                  "MovingPathPoint", "PathWrap"}));
     EXPECT_THROW(registerMuscleTypes(r), std::logic_error);
 }
 
@@ -38,8 +40,8 @@ TEST(MuscleTypes, HandModelBuildsWithItsJointsAndMuscles) {
                                                      "dip_flexion", "cmc_flexion", "cmc_abduction",
                                                      "thumb_mcp_flexion", "thumb_ip_flexion"}));
     // gravity along the hand's -x (the gear axes, parallel to the MCP flexion axis)
-    // the forces: gravity and the four damped thumb joints
-    ASSERT_EQ(summary["forces"].size(), 5u);
+    // the forces: gravity, the four damped thumb joints and their four limits
+    ASSERT_EQ(summary["forces"].size(), 9u);
     const auto* g = model->spec().findAs<GravitySpec>("gravity");
     ASSERT_NE(g, nullptr);
     EXPECT_EQ(g->acceleration, (Vec3{-9.80665, 0, 0}));
