@@ -18,6 +18,7 @@ handexo_add_library(NAME study SIMBODY_PCH
         src/StudyIntegrator.cpp
         src/StudyRunner.cpp
         src/StudySettings.cpp
+        src/StudyStepper.cpp
         src/StudyTypes.cpp
         src/StudyWatch.cpp
         src/SummaryKeys.cpp

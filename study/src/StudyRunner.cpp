@@ -46,10 +46,10 @@ StudyRunner::StudyRunner(const StudyParts& parts, const SimTK::State& initial)
     m_states = m_stateRecorder.makeTable();
     m_states.reserve(m_recorder->rowsFor(m_frames));
     m_integrator = makeStudyIntegrator(model.system(), s);
-    // the time stepper handles the events (a sampled controller's loop) between frames
-    m_stepper = std::make_unique<SimTK::TimeStepper>(model.system(), *m_integrator);
-    // control comes back to the watchdog at every event and internal step limit
-    m_stepper->setReportAllSignificantStates(true);
+    // the stepper handles the events (a sampled controller's loop) between frames, without
+    // restarting the integrator at a sample (StudyStepper.h); control comes back to the watchdog
+    // at every event and internal step limit
+    m_stepper = std::make_unique<StudyStepper>(model.system(), *m_integrator);
     const std::string& cell = parts.controller->fields().load_cell;
     m_ringDeflection = output(cell + ".deflection", "the run's watchdog");
     m_ringForce = output(cell + ".force", "the run's watchdog");

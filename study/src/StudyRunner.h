@@ -11,6 +11,7 @@
 #include "Recorder.h"
 #include "RunWatchdog.h"
 #include "StudyParts.h"
+#include "StudyStepper.h"
 #include "handexo/muscles/Muscle.h"
 #include "handexo/study/HybridStudy.h"
 #include "handexo/study/StateRecorder.h"
@@ -67,7 +68,7 @@ private:
     int m_frames = 0, m_frame = 0;
 
     std::unique_ptr<SimTK::Integrator> m_integrator;
-    std::unique_ptr<SimTK::TimeStepper> m_stepper;
+    std::unique_ptr<StudyStepper> m_stepper;
     RunWatchdog m_watchdog;
     BoundOutput m_ringDeflection, m_ringForce;  // what the watchdog bounds each frame
     std::vector<Muscle::Handle> m_muscles;

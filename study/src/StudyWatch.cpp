@@ -33,7 +33,7 @@ double norm(const Vec3& v) {
 }
 }  // namespace
 
-bool advanceWatched(SimTK::TimeStepper& stepper, const SimTK::Integrator& integrator, double t,
+bool advanceWatched(StudyStepper& stepper, const SimTK::Integrator& integrator, double t,
                     RunWatchdog& watchdog) {
     for (;;) {
         SimTK::Integrator::SuccessfulStepStatus status;

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "RunWatchdog.h"
+#include "StudyStepper.h"
 #include "handexo/base/Attribute.h"
 #include "handexo/base/Table.h"
 #include "handexo/study/StudySettings.h"
@@ -17,12 +18,12 @@ class SystemBuilder;
 /// The watchdog's limits for a run of `settings` (its max_steps and max_wall_time).
 WatchdogLimits watchdogLimits(const StudySettingsSpec& settings);
 
-/// Advances `stepper` to time t, showing the watchdog every return of the integrator: the
-/// stepper must report all significant states (setReportAllSignificantStates) and the integrator
-/// have an internal step limit (makeStudyIntegrator sets the watchdog's collapse window), so that
-/// control comes back at least that often. An exception of the integrator (Simbody's StepFailed)
+/// Advances `stepper` to time t, showing the watchdog every return of the integrator (the
+/// stepper returns at every significant state; the integrator must have an internal step limit:
+/// makeStudyIntegrator sets the watchdog's collapse window), so that control comes back at least
+/// that often. An exception of the integrator (Simbody's StepFailed)
 /// stops the run as unstable. False when the run stopped; the integrator is then at the stop.
-bool advanceWatched(SimTK::TimeStepper& stepper, const SimTK::Integrator& integrator, double t,
+bool advanceWatched(StudyStepper& stepper, const SimTK::Integrator& integrator, double t,
                     RunWatchdog& watchdog);
 
 /// A frame's checks at state s (realized to Acceleration): the ring deflection and force (any
