@@ -114,13 +114,36 @@ std::string toCsv(const Table& table) {
     return out.str();
 }
 
-std::string toSto(const Table& table) {
+namespace {
+std::string stoHeader(const Table& table) {
     std::ostringstream out;
     out << table.name << "\nversion=1\nnRows=" << table.rowCount()
         << "\nnColumns=" << table.columnCount()
         << "\ninDegrees=" << (table.inDegrees ? "yes" : "no") << "\nendheader\n";
+    return out.str();
+}
+bool anyNameHasComma(const Table& table) {
+    for (const std::string& name : table.columns())
+        if (name.find(',') != std::string::npos) return true;
+    return false;
+}
+}  // namespace
+
+std::string toSto(const Table& table) {
+    std::ostringstream out;
+    out << stoHeader(table);
     writeRows(table, '\t', out);
     return out.str();
+}
+
+std::string toSto(const Table& table, const std::string& csv) {
+    // numbers hold no commas; a column name could (then its CSV line is ambiguous)
+    if (anyNameHasComma(table)) return toSto(table);
+    std::string sto = stoHeader(table);
+    const std::size_t body = sto.size();
+    sto += csv;
+    std::replace(sto.begin() + std::ptrdiff_t(body), sto.end(), ',', '\t');
+    return sto;
 }
 
 void writeCsv(const Table& table, const std::string& path) {

@@ -22,8 +22,9 @@ void writeRunFiles(const StudyRun& run, const std::string& dir, const RunFileOpt
         writeCsv(run.states, dir + "/states.csv");
     else
         fs::remove(dir + "/states.csv");
-    writeCsv(run.table, dir + "/timeseries.csv");
-    if (options.sto) writeSto(run.table, dir + "/timeseries.sto");
+    const std::string csv = toCsv(run.table);
+    writeFileAtomically(dir + "/timeseries.csv", csv);
+    if (options.sto) writeFileAtomically(dir + "/timeseries.sto", toSto(run.table, csv));
     writeFileAtomically(dir + "/summary.json", run.summary.dump(2) + "\n");
 }
 

@@ -51,6 +51,9 @@ const std::vector<double>& requireColumn(const Table& table, const std::string& 
 /// writes it, so that reading the text back gives the same doubles bit for bit.
 std::string toCsv(const Table& table);
 std::string toSto(const Table& table);
+/// toSto(table) from `csv`, the table's toCsv text: the same lines with tabs, so that a run that
+/// writes both files formats each number once (formatting is most of the writing).
+std::string toSto(const Table& table, const std::string& csv);
 void writeCsv(const Table& table, const std::string& path);
 void writeSto(const Table& table, const std::string& path);
 
