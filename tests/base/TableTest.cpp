@@ -50,6 +50,18 @@ TEST(Table, StoHeaderFollowsOpenSim) {
         << sto;
 }
 
+TEST(Table, StoFromTheCsvTextIsTheStoItself) {
+    // (a run writes both: the .sto reuses the CSV's formatted numbers)
+    Table t = sample();
+    t.appendRow({std::nan(""), HUGE_VAL, -0.0});
+    EXPECT_EQ(toSto(t, toCsv(t)), toSto(t));
+    // a column name with a comma: the CSV line is ambiguous, so the numbers are formatted again
+    Table comma({"a,b", "c"});
+    comma.appendRow({1.5, 2});
+    EXPECT_EQ(toSto(comma, toCsv(comma)), toSto(comma));
+    EXPECT_NE(toSto(comma).find("a,b\tc\n"), std::string::npos);
+}
+
 TEST(Table, ReadErrorsNameFileAndLine) {
     EXPECT_EQ(test::inputErrorOf([] { parseTable("a,b\n1,2\n3\n", "x.csv"); }),
               "x.csv:3: error: expected 2 values, got 1");
