@@ -50,7 +50,11 @@ install_packages() {
 # from Debian's own source package in Release runs handexo about 1.8x faster. It is built once
 # (about 9 minutes on 2 cores) into a cache shared by every build folder; where it cannot be
 # fetched or built, handexo builds on Debian's package as before. HANDEXO_SIMBODY=debian skips it.
-SIMBODY_PREFIX=${HANDEXO_SIMBODY_PREFIX:-${XDG_CACHE_HOME:-$HOME/.cache}/handexo/simbody-3.7-release}
+# The build applies scripts/simbody-patches/*.patch (CPodes' vector arithmetic without temporary
+# Vectors: a fifth of a run's instructions; the results are bit-identical); the cache's name says
+# which patches it holds, so a new patch builds a new cache beside the old one.
+SIMBODY_PATCHES=$(cd "$(dirname "${BASH_SOURCE[0]}")/simbody-patches" && pwd)
+SIMBODY_PREFIX=${HANDEXO_SIMBODY_PREFIX:-${XDG_CACHE_HOME:-$HOME/.cache}/handexo/simbody-3.7-release-p1}
 SIMBODY_ARGS=()
 
 # Debian's apt sources as deb-src, in a private folder: the system's configuration is not touched
@@ -82,10 +86,15 @@ build_release_simbody() {
     local src
     src=$(find "$work" -maxdepth 1 -type d -name 'simbody-*' | head -1)
     [ -n "$src" ] || { rm -rf "$work"; return 1; }
+    local patch
+    for patch in "$SIMBODY_PATCHES"/*.patch; do
+        patch -d "$src" -p1 -s <"$patch" || { say "could not apply $patch"; rm -rf "$work"; return 1; }
+    done
     say "building Simbody 3.7 in Release into $SIMBODY_PREFIX (once; about 9 minutes on 2 cores)"
     cmake -S "$src" -B "$work/build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFIX="$SIMBODY_PREFIX" \
         -DBUILD_EXAMPLES=OFF -DBUILD_TESTING=OFF -DBUILD_VISUALIZER=OFF \
-        -DBUILD_STATIC_LIBRARIES=OFF -DINSTALL_DOCS=OFF >"$work/configure.log" 2>&1 &&
+        -DBUILD_STATIC_LIBRARIES=OFF -DINSTALL_DOCS=OFF \
+        -DSIMBODY_VISUALIZER_INSTALL_DIR="$SIMBODY_PREFIX/libexec/simbody" >"$work/configure.log" 2>&1 &&
         cmake --build "$work/build" -j "$JOBS" >"$work/build.log" 2>&1 &&
         cmake --install "$work/build" >"$work/install.log" 2>&1 || {
         tail -20 "$work"/*.log >&2; rm -rf "$work" "$SIMBODY_PREFIX"; return 1; }
