@@ -2,7 +2,8 @@
 
 namespace handexo {
 
-ModelSpec::ModelSpec(const ModelSpec& other) : sourceFile(other.sourceFile) {
+ModelSpec::ModelSpec(const ModelSpec& other)
+    : sourceFile(other.sourceFile), warnings(other.warnings) {
     for (const auto& s : other.m_specs) m_specs.push_back(s->clone());
 }
 

@@ -1,6 +1,9 @@
 #include "handexo/base/Registry.h"
 
+#include <cctype>
 #include <stdexcept>
+
+#include "handexo/base/ModelSpec.h"
 
 namespace handexo {
 
@@ -29,6 +32,24 @@ std::vector<std::string> Registry::tags() const {
     std::vector<std::string> t;
     for (const auto& [tag, type] : m_types) t.push_back(tag);
     return t;
+}
+
+namespace {
+std::string lowerCase(std::string s) {
+    for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+}
+}  // namespace
+
+void Registry::addIncludeFormat(IncludeFormat format) {
+    const std::string extension = lowerCase(format.extension);
+    if (!m_includeFormats.emplace(extension, std::move(format)).second)
+        throw std::logic_error("include format '" + extension + "' registered twice");
+}
+
+const IncludeFormat* Registry::findIncludeFormat(const std::string& extension) const {
+    const auto it = m_includeFormats.find(lowerCase(extension));
+    return it == m_includeFormats.end() ? nullptr : &it->second;
 }
 
 namespace {

@@ -56,7 +56,10 @@ public:
             return;
         }
         m_stack.push_back(canonical);
-        readText(text, path);
+        if (const IncludeFormat* format = foreignFormat(path))
+            readForeign(*format, path);
+        else
+            readText(text, path);
         m_stack.pop_back();
     }
 
@@ -102,6 +105,25 @@ public:
     }
 
 private:
+    // an included file of a registered format other than handexo's (an .osim)
+    const IncludeFormat* foreignFormat(const std::string& path) const {
+        if (m_stack.size() < 2) return nullptr;  // the top file is always handexo's
+        return m_registry.findIncludeFormat(fs::path(path).extension().string());
+    }
+
+    void readForeign(const IncludeFormat& format, const std::string& path) {
+        ModelSpec read;
+        try {
+            read = format.read(path);
+        } catch (const InputError& e) {
+            for (const Diagnostic& d : e.diagnostics()) m_diagnostics.error(d);
+            return;
+        }
+        // a name used twice is the Model's error, at both places, as for handexo files
+        for (std::size_t i = 0; i < read.size(); ++i) m_out.add(read.at(i).clone());
+        m_out.warnings.insert(m_out.warnings.end(), read.warnings.begin(), read.warnings.end());
+    }
+
     void readElement(const tinyxml2::XMLElement& e, const std::string& file) {
         const std::string tag = e.Name();
         const SourceLocation where{file, e.GetLineNum()};

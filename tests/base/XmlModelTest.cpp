@@ -298,3 +298,29 @@ TEST(XmlModel, ChildrenOfSeveralTagsInOneListKeepTheFileOrder) {
     });
     EXPECT_EQ(message, "m.xml:2: error: Route 'r': at must be >= 0 m (got -2)");
 }
+
+// an include of a registered format other than handexo's is read by that format, in place, and
+// its warnings reach the spec (the .osim format: tests/osimtranslate/OsimIncludeTest.cpp)
+TEST(XmlModel, AnIncludeOfAnotherFormatIsReadByThatFormat) {
+    auto r = test::coreRegistry();
+    r.addIncludeFormat({".fake", "a test format", [](const std::string& path) {
+                            ModelSpec s;
+                            BodySpec b;
+                            b.name = "from_fake";
+                            b.mass = 1;
+                            b.inertia = {1, 1, 1, 0, 0, 0};
+                            b.where = {path, 7};
+                            s.add(b);
+                            s.warnings.push_back(path + ":7: warning: a note");
+                            return s;
+                        }});
+    const fs::path dir = fs::temp_directory_path() / "handexo_include_format";
+    writeFile(dir / "other.FAKE", "anything");
+    const fs::path top = writeFile(dir / "top.xml", test::modelXml("<include file=\"other.FAKE\"/>"));
+    const ModelSpec spec = readModelFile(top.string(), r);
+    ASSERT_TRUE(spec.find("from_fake"));
+    EXPECT_EQ(spec.find("from_fake")->where.line, 7);
+    ASSERT_EQ(spec.warnings.size(), 1u);
+    EXPECT_NE(spec.warnings[0].find("other.FAKE:7: warning"), std::string::npos);
+    EXPECT_THROW(r.addIncludeFormat({".FAKE", "", nullptr}), std::logic_error);
+}

@@ -20,6 +20,9 @@ public:
 
     /// The file the spec was read from ("" when built in code); relative paths resolve against it.
     std::string sourceFile;
+    /// What reading found worth saying that is no error, one `FILE:LINE: warning: ...` each
+    /// (an included `.osim`'s elements left out, say: Registry's IncludeFormat).
+    std::vector<std::string> warnings;
 
     void add(std::unique_ptr<ComponentSpec> spec) { m_specs.push_back(std::move(spec)); }
     template <class S>

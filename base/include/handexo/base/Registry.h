@@ -26,6 +26,17 @@ struct ComponentType {
     std::function<std::unique_ptr<Component>(const ComponentSpec&)> build;
 };
 
+class ModelSpec;
+
+/// A model file format other than handexo's that `<include file="...">` reads by its extension
+/// (".osim": handexo/osimtranslate/OsimInclude.h). `read` returns the file's components (their
+/// `where` in that file) and its warnings (ModelSpec::warnings); it throws InputError.
+struct IncludeFormat {
+    std::string extension;  ///< with the dot, lower case: ".osim"
+    std::string doc;        ///< one line: what the file is
+    std::function<ModelSpec(const std::string& path)> read;
+};
+
 class Registry {
 public:
     /// Registers component type C built from spec S (S::kTypeName is the XML tag), with its
@@ -51,8 +62,14 @@ public:
     const ComponentType& get(const std::string& tag) const;
     std::vector<std::string> tags() const;
 
+    /// Registers an include format; std::logic_error for an extension registered twice.
+    void addIncludeFormat(IncludeFormat format);
+    /// The format of files ending in `extension` (".osim", any case), or nullptr.
+    const IncludeFormat* findIncludeFormat(const std::string& extension) const;
+
 private:
     std::map<std::string, ComponentType> m_types;
+    std::map<std::string, IncludeFormat> m_includeFormats;
 };
 
 /// Attribute-wise equality of two specs of one registered type (names, values, child lists).

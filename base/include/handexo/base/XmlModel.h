@@ -5,7 +5,8 @@
 /// \par Format
 /// The root is `<handexo version="1">`. Each child element is a registered component type
 /// (`<Body name="..." mass="..."/>`) or `<include file="other.xml"/>`, which reads another model
-/// file (path relative to the including file) in place, or `<set parameter="COMPONENT.ATTRIBUTE"
+/// file (path relative to the including file) in place (a file whose extension a registered
+/// IncludeFormat claims, an `.osim`, is read by that format: Registry.h), or `<set parameter="COMPONENT.ATTRIBUTE"
 /// value="..."/>`, which changes an attribute of a component defined above it (in this file or
 /// one read before it), as `handexo run --set` would: a file of `<set>`s is an overlay that a
 /// study includes after its components (a calibration, a tuned controller). Attributes are SI; an
