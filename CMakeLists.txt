@@ -41,7 +41,8 @@ endif()
 # libraries, each depending only on the ones above it
 add_subdirectory(base)
 add_subdirectory(core)
-foreach(library plot signal laws hardware optim muscles devices opensim controllers study analyses
+foreach(library plot signal laws hardware optim muscles devices opensim osimtranslate controllers
+        study analyses
         batch fit types viewer paper emulator)
     if(EXISTS ${PROJECT_SOURCE_DIR}/${library}/CMakeLists.txt)
         add_subdirectory(${library})

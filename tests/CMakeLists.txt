@@ -59,6 +59,14 @@ if(TARGET handexo_opensim_tests)
     target_compile_definitions(handexo_opensim_tests PRIVATE
         HANDEXO_OPENSIM_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/../shared/reference/opensim")
 endif()
+# the translation between .osim and handexo models (the same optional reference data)
+if(TARGET handexo_osimtranslate)
+    handexo_add_test_suite(osimtranslate SIMBODY handexo::osimtranslate)
+endif()
+if(TARGET handexo_osimtranslate_tests)
+    target_compile_definitions(handexo_osimtranslate_tests PRIVATE
+        HANDEXO_OPENSIM_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/../shared/reference/opensim")
+endif()
 # the study layer's suites build the shipped studies, so they read files with every type
 foreach(library study analyses batch fit types viewer paper emulator)
     if(TARGET handexo_${library})
