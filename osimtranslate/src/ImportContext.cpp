@@ -2,10 +2,23 @@
 
 namespace handexo::osimport {
 
+void ImportContext::reserveNames() {
+    const OsimModel& m = m_model;
+    for (const auto& b : m.bodies) m_reserved.insert(b.name);
+    for (const auto& j : m.joints) m_reserved.insert(j.name);
+    for (const auto& c : m.constraints) m_reserved.insert(c.name);
+    for (const auto& f : m.coordinate_limit_forces) m_reserved.insert(f.name);
+    for (const auto& x : m.muscles) m_reserved.insert(x.name);
+    for (const auto& x : m.markers) m_reserved.insert(x.name);
+}
+
 std::string ImportContext::claimName(const std::string& element, const std::string& name,
-                                     const SourceLocation& where, const std::string& type) {
-    // ground is Simbody's own body in handexo; any other name is free until taken
-    if (name != "ground" && m_names.insert(name).second) return name;
+                                     const SourceLocation& where, const std::string& type,
+                                     bool yields) {
+    // ground is Simbody's own body in handexo; any other name is free until taken (or, for a
+    // component that yields, reserved)
+    if (name != "ground" && !(yields && m_reserved.count(name)) && m_names.insert(name).second)
+        return name;
     std::string suffix = type;
     for (char& c : suffix) c = char(std::tolower(static_cast<unsigned char>(c)));
     std::string unique = name + "_" + suffix;

@@ -20,14 +20,18 @@ public:
     ModelSpec& spec() { return m_out.spec; }
 
     /// Adds a component of spec type S named `name` (renamed when taken, with a note), at
-    /// `where`, and returns it.
+    /// `where`, and returns it. A wrap object `yields`: it is renamed, not the body, joint,
+    /// muscle, constraint, force or marker of the same name added after it (reserveNames).
     template <class S>
-    S& add(const std::string& element, const std::string& name, const SourceLocation& where) {
+    S& add(const std::string& element, const std::string& name, const SourceLocation& where,
+           bool yields = false) {
         S& s = m_out.spec.add(S{});
-        s.name = claimName(element, name, where, S::kTypeName);
+        s.name = claimName(element, name, where, S::kTypeName, yields);
         s.where = where;
         return s;
     }
+    /// The names of the model's components other than wrap objects, which keep theirs.
+    void reserveNames();
 
     /// The handexo name of the wrap object called `name` in the .osim ("" when none was added).
     std::string wrapObjectName(const std::string& name) const;
@@ -42,7 +46,7 @@ public:
 
 private:
     std::string claimName(const std::string& element, const std::string& name,
-                          const SourceLocation& where, const std::string& type);
+                          const SourceLocation& where, const std::string& type, bool yields);
     void note(TranslationNoteKind kind, const SourceLocation& where, const std::string& element,
               const std::string& name, const std::string& what);
 
@@ -50,6 +54,7 @@ private:
     const ImportOsimOptions& m_options;
     ImportedModel& m_out;
     std::set<std::string> m_names;
+    std::set<std::string> m_reserved;
     std::map<std::string, std::string> m_wrapObjects;
 };
 

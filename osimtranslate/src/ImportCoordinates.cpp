@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "handexo/base/PhysicalLimits.h"
+#include "handexo/base/Table.h"
 
 namespace handexo::osimport {
 
@@ -26,9 +27,9 @@ void clampRange(ImportContext& context, const OsimJoint& joint, const OsimCoordi
     s.range_min = std::max(s.range_min, -limit);
     s.range_max = std::min(s.range_max, limit);
     context.substituted(c.where, "Coordinate", c.name,
-                        label(joint, c) + ": its range " + std::to_string(c.range[0]) + " " +
-                            std::to_string(c.range[1]) + " is cut to +-" +
-                            std::to_string(limit) + " (handexo's bound; no joint moves so far)");
+                        label(joint, c) + ": its range " + formatNumber(c.range[0]) + " " +
+                            formatNumber(c.range[1]) + " is cut to +-" + formatNumber(limit) +
+                            " (handexo's bound)");
 }
 
 }  // namespace
@@ -50,14 +51,14 @@ CoordinateSpec importCoordinate(ImportContext& context, const OsimJoint& joint,
         s.range_max = std::max(s.range_max, c.default_value);
         context.substituted(c.where, "Coordinate", c.name,
                             label(joint, c) + ": its range is widened to its default_value " +
-                                std::to_string(c.default_value) +
+                                formatNumber(c.default_value) +
                                 " (handexo asks the default to lie within the range)");
     }
     if (c.locked && c.default_speed_value != 0) {
         s.default_speed = 0;
         context.substituted(c.where, "Coordinate", c.name,
                             label(joint, c) + ": locked, so its default_speed is 0, not " +
-                                std::to_string(c.default_speed_value));
+                                formatNumber(c.default_speed_value));
     }
     if (c.prescribed)
         context.leftOut(c.where, "Coordinate", c.name,

@@ -1,6 +1,7 @@
 #include "ImportFunctions.h"
 
 #include "handexo/base/Diagnostics.h"
+#include "handexo/base/Table.h"
 
 namespace handexo::osimport {
 
@@ -42,7 +43,7 @@ FunctionSpec importFunction(const OsimFunction& f, const std::string& user) {
         case OsimFunctionType::GCVSpline:
             if (f.error_variance != 0)
                 refuse(f, user,
-                       "a GCVSpline with error_variance " + std::to_string(f.error_variance) +
+                       "a GCVSpline with error_variance " + formatNumber(f.error_variance) +
                            " smooths its knots; handexo's gcv_spline interpolates (0 only)");
             s = knots("gcv_spline", f);
             s.half_order = f.half_order;

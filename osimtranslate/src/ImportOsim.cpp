@@ -32,6 +32,7 @@ ImportedModel importOsim(const OsimModel& model, const ImportOsimOptions& option
     out.spec.sourceFile = model.sourceFile;
     keepReaderOmissions(model, out.notes);
     osimport::ImportContext context(model, options, out);
+    context.reserveNames();
     importGravity(context);
     osimport::importBodies(context);
     osimport::importJoints(context);

@@ -52,12 +52,22 @@ void printNotes(const std::vector<TranslationNote>& notes, std::ostream& warning
                  << " display settings and meshes left out (drawing only)\n";
 }
 
+// text for an XML comment, which may not hold "--"
+std::string commentText(std::string s) {
+    for (std::size_t at; (at = s.find("--")) != std::string::npos;) s.replace(at, 2, "- -");
+    return s;
+}
+
 std::string withHeader(const std::string& xml, const OsimModel& model) {
     const std::string header =
-        "<!-- Imported by `handexo import` from " + model.sourceFile +
-        " (OpenSim model '" + model.name + "', format version " + std::to_string(model.version) +
-        "). What was left out or substituted is printed by the import and listed in "
-        "docs/opensim.md. -->\n";
+        "<!-- " +
+        commentText("Imported by `handexo import` from " + model.sourceFile +
+                    " (OpenSim model '" + model.name + "', format version " +
+                    std::to_string(model.version) +
+                    "). What was left out or substituted is printed by the import and listed "
+                    "in docs/opensim.md.\n     Credits: " + model.credits +
+                    "\n     Publications: " + model.publications) +
+        " -->\n";
     const auto firstLine = xml.find('\n');
     return xml.substr(0, firstLine + 1) + header + xml.substr(firstLine + 1);
 }

@@ -9,7 +9,7 @@ namespace {
 
 template <class S>
 S& addWrap(ImportContext& context, const OsimWrapObject& w, const std::string& body) {
-    S& s = context.add<S>(osimWrapTypeName(w.type), w.name, w.where);
+    S& s = context.add<S>(osimWrapTypeName(w.type), w.name, w.where, true);
     s.body = body;
     s.translation = w.translation;
     s.xyz_body_rotation = w.xyz_body_rotation;

@@ -4,7 +4,8 @@ namespace handexo {
 
 std::string TranslationNote::str() const {
     std::string s;
-    if (!where.file.empty()) s += where.file + (where.line > 0 ? ":" + std::to_string(where.line) : "") + ": ";
+    if (!where.file.empty())
+        s += where.file + (where.line > 0 ? ":" + std::to_string(where.line) : "") + ": ";
     s += "warning: ";
     if (!element.empty()) s += element + (name.empty() ? "" : " '" + name + "'") + ": ";
     return s + what;
