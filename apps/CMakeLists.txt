@@ -3,7 +3,7 @@ find_package(CLI11 REQUIRED)
 file(GLOB handexo_app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_executable(handexo ${handexo_app_sources})
 target_link_libraries(handexo PRIVATE handexo::paper handexo::types handexo::fit handexo::batch
-    handexo::viewer handexo::signal handexo::emulator CLI11::CLI11)
+    handexo::viewer handexo::signal handexo::emulator handexo::osimtranslate CLI11::CLI11)
 target_compile_definitions(handexo PRIVATE HANDEXO_VERSION="${PROJECT_VERSION}"
     HANDEXO_SOURCE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
     HANDEXO_INSTALLED_MODELS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/handexo/models")

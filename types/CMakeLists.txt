@@ -2,4 +2,4 @@
 handexo_add_library(NAME types
     SOURCES src/AllTypes.cpp
     PUBLIC_DEPS handexo::batch handexo::analyses handexo::study handexo::controllers
-        handexo::devices handexo::muscles handexo::core)
+        handexo::devices handexo::osimtranslate handexo::muscles handexo::core)

@@ -30,6 +30,8 @@ void loadPlugins(const std::vector<std::string>& paths);
 void loadEnvironmentPlugins();
 
 void addValidateCommand(CLI::App& app);
+void addImportCommand(CLI::App& app);
+void addExportCommand(CLI::App& app);
 void addRunCommand(CLI::App& app);
 void addSchemaCommand(CLI::App& app);
 void addSweepCommand(CLI::App& app);

@@ -17,7 +17,9 @@ void addValidateCommand(CLI::App& app) {
     cmd->add_option("FILE", *file, "model file (.xml)")->required();
     cmd->add_flag("--json", *json, "print the summary as JSON");
     cmd->callback([file, json] {
-        Model model(readModelFile(*file, registry()), registry());
+        ModelSpec spec = readModelFile(*file, registry());
+        for (const std::string& w : spec.warnings) std::cerr << w << '\n';  // an .osim include's
+        Model model(std::move(spec), registry());
         const nlohmann::json summary = summarizeModel(model);
         if (*json) {
             std::cout << summary.dump(2) << '\n';

@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
            "repeatable; HANDEXO_PLUGINS=A.so:B.so loads more")
         ->type_name("PATH.so");
     handexo::cli::addValidateCommand(app);
+    handexo::cli::addImportCommand(app);
+    handexo::cli::addExportCommand(app);
     handexo::cli::addSchemaCommand(app);
     handexo::cli::addRunCommand(app);
     handexo::cli::addSweepCommand(app);

@@ -7,6 +7,7 @@
 #include "handexo/core/CoreTypes.h"
 #include "handexo/devices/DeviceTypes.h"
 #include "handexo/muscles/MuscleTypes.h"
+#include "handexo/osimtranslate/OsimInclude.h"
 #include "handexo/study/StudyTypes.h"
 
 namespace handexo {
@@ -19,6 +20,7 @@ void registerAllTypes(Registry& r) {
     registerStudyTypes(r);
     registerAnalysisTypes(r);
     registerBatchTypes(r);
+    registerOsimInclude(r);
 }
 
 Registry allTypes() {

@@ -8,7 +8,8 @@ namespace handexo {
 
 class Registry;
 
-/// core, muscles, devices, controllers, study, analyses and batch types, in that order.
+/// core, muscles, devices, controllers, study, analyses and batch types, in that order, and the
+/// `.osim` include format (osimtranslate/OsimInclude.h).
 void registerAllTypes(Registry& registry);
 
 /// A registry holding every type (registerAllTypes).
