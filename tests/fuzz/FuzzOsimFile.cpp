@@ -1,11 +1,13 @@
 // Fuzz target: an OpenSim model file through readOsim (the file's read limits included), and a
-// model it reads through writeOsim and readOsim again, which must give the same model.
+// model it reads through writeOsim and readOsim again, which must give the same model, and
+// through importOsim (the translation into a handexo model).
 
 #include <cstdio>
 
 #include "FuzzSupport.h"
 #include "handexo/opensim/ReadOsim.h"
 #include "handexo/opensim/WriteOsim.h"
+#include "handexo/osimtranslate/ImportOsim.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::filesystem::path path = handexo::fuzz::scratch() / "model.osim";
@@ -20,6 +22,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                          differences.front().c_str());
             std::abort();
         }
+        handexo::importOsim(model);
     });
     return 0;
 }
