@@ -8,9 +8,10 @@
 namespace handexo::cli {
 
 void addExportCommand(CLI::App& app) {
-    auto* cmd = app.add_subcommand(
-        "export", "write a handexo model as an OpenSim model (.osim, version 40600; "
-                  "docs/opensim.md)");
+    auto* cmd =
+        app.add_subcommand("export",
+                           "write a handexo model as an OpenSim model (.osim, version 40600; "
+                           "docs/opensim.md)");
     auto options = std::make_shared<ExportOsimFileOptions>();
     cmd->add_option("MODEL", options->input, "the handexo model file (.xml)")->required();
     cmd->add_option("--out", options->output, "the OpenSim model to write (.osim)")->required();

@@ -9,12 +9,12 @@ namespace handexo::cli {
 
 void addImportCommand(CLI::App& app) {
     auto* cmd = app.add_subcommand(
-        "import", "translate an OpenSim model (.osim, any version 10901-40600) into a handexo "
-                  "model file (docs/opensim.md)");
+        "import",
+        "translate an OpenSim model (.osim, any version 10901-40600) into a handexo "
+        "model file (docs/opensim.md)");
     auto options = std::make_shared<ImportOsimFileOptions>();
     cmd->add_option("MODEL", options->input, "the OpenSim model (.osim)")->required();
-    cmd->add_option("--out", options->output, "the handexo model file to write (.xml)")
-        ->required();
+    cmd->add_option("--out", options->output, "the handexo model file to write (.xml)")->required();
     cmd->add_flag("--strict", options->strict,
                   "an element left out is an error (exit 2, nothing written), not a warning");
     cmd->callback([options] { importOsimToFile(*options, registry(), std::cerr); });

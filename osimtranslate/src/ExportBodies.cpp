@@ -13,8 +13,9 @@ void exportGeometry(ExportContext& context, const Body& body, OsimBody& out) {
     for (const GeometrySpec& g : body.spec().geometry) {
         if (g.shape != "mesh") {
             context.note(TranslationNoteKind::DisplayOnly, body,
-                         "a <Geometry shape=\"" + g.shape + "\"> is left out (drawing only; "
-                         "OpenSim's meshes are exported)");
+                         "a <Geometry shape=\"" + g.shape +
+                             "\"> is left out (drawing only; "
+                             "OpenSim's meshes are exported)");
             continue;
         }
         OsimMesh m;
@@ -24,8 +25,7 @@ void exportGeometry(ExportContext& context, const Body& body, OsimBody& out) {
     }
 }
 
-OsimWrapObject wrapBase(const WrapObjectParameters& p, const std::string& name,
-                        OsimWrapType type) {
+OsimWrapObject wrapBase(const WrapObjectParameters& p, const std::string& name, OsimWrapType type) {
     OsimWrapObject w;
     w.type = type;
     w.name = name;

@@ -60,7 +60,8 @@ void exportForces(ExportContext& context) {
         context.done(*f);
     }
     for (const Marker* m : context.model().componentsOf<Marker>()) {
-        context.osim().markers.push_back({m->name(), m->spec().body, m->spec().location, false, {}});
+        context.osim().markers.push_back(
+            {m->name(), m->spec().body, m->spec().location, false, {}});
         context.done(*m);
     }
 }

@@ -60,8 +60,7 @@ Vec3 unit(const Vec3& v) {
 }
 
 // six axes, idle but for `moving` (index, axis, coordinate): each an identity of its coordinate
-OsimJoint customOf(OsimJoint j,
-                   const std::vector<std::tuple<int, Vec3, std::string>>& moving) {
+OsimJoint customOf(OsimJoint j, const std::vector<std::tuple<int, Vec3, std::string>>& moving) {
     static const char* names[6] = {"rotation1",    "rotation2",    "rotation3",
                                    "translation1", "translation2", "translation3"};
     j.type = OsimJointType::Custom;
@@ -116,7 +115,8 @@ OsimJoint exportTwoAxis(const TwoAxisJoint& joint) {
 template <class J>
 OsimJoint exportFixed(OsimJointType type, const J& joint) {
     OsimJoint j = frames(type, joint, joint.spec());
-    for (const JointCoordinate& q : joint.coordinates()) j.coordinates.push_back(exportCoordinate(q));
+    for (const JointCoordinate& q : joint.coordinates())
+        j.coordinates.push_back(exportCoordinate(q));
     return j;
 }
 
@@ -130,11 +130,12 @@ OsimJoint exportCustom(const CustomJoint& joint) {
         if (!a.functions.empty())
             t.function = exportFunction(a.functions.front());
         else
-            t.function = a.coordinate.empty() ? OsimFunction::constant(0)
-                                               : OsimFunction::linear(1, 0);
+            t.function =
+                a.coordinate.empty() ? OsimFunction::constant(0) : OsimFunction::linear(1, 0);
         j.spatial_transform.push_back(t);
     }
-    for (const JointCoordinate& q : joint.coordinates()) j.coordinates.push_back(exportCoordinate(q));
+    for (const JointCoordinate& q : joint.coordinates())
+        j.coordinates.push_back(exportCoordinate(q));
     return j;
 }
 

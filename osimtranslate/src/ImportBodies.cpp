@@ -31,8 +31,7 @@ std::string meshPath(const fs::path& found) {
     return fs::absolute(found).lexically_normal().string();
 }
 
-void importMesh(ImportContext& context, const OsimBody& body, const OsimMesh& mesh,
-                BodySpec& out) {
+void importMesh(ImportContext& context, const OsimBody& body, const OsimMesh& mesh, BodySpec& out) {
     const std::string file = mesh.mesh_file;
     if (!isDrawable(file)) {
         context.displayOnly(mesh.where, "Mesh", body.name,
@@ -41,9 +40,9 @@ void importMesh(ImportContext& context, const OsimBody& body, const OsimMesh& me
     }
     const fs::path found = findMesh(context.model().sourceFile, file);
     if (found.empty()) {
-        context.displayOnly(mesh.where, "Mesh", body.name,
-                            "mesh '" + file +
-                                "' left out: not found beside the model or in its Geometry folder");
+        context.displayOnly(
+            mesh.where, "Mesh", body.name,
+            "mesh '" + file + "' left out: not found beside the model or in its Geometry folder");
         return;
     }
     GeometrySpec g;
@@ -73,8 +72,9 @@ void importBody(ImportContext& context, const OsimBody& body) {
 void importBodies(ImportContext& context) {
     for (const OsimMesh& mesh : context.model().ground.meshes)
         context.displayOnly(mesh.where, "Mesh", "ground",
-                            "mesh '" + mesh.mesh_file + "' on ground left out (handexo draws "
-                            "bodies only)");
+                            "mesh '" + mesh.mesh_file +
+                                "' on ground left out (handexo draws "
+                                "bodies only)");
     for (const OsimBody& body : context.model().bodies) importBody(context, body);
 }
 

@@ -22,8 +22,8 @@ void importCoupler(ImportContext& context, const OsimCoordinateCoupler& c) {
     s.dependent_coordinate = c.dependent_coordinate_name;
     s.scale_factor = c.scale_factor;
     s.enforced = c.isEnforced;
-    s.functions.push_back(importFunction(c.coupled_coordinates_function,
-                                         std::string(element) + " '" + c.name + "'"));
+    s.functions.push_back(
+        importFunction(c.coupled_coordinates_function, std::string(element) + " '" + c.name + "'"));
 }
 
 }  // namespace

@@ -124,8 +124,8 @@ void makeIdleAxesIndependent(const OsimJoint& j, std::vector<TransformAxisSpec>&
             if (!isIdle(j.spatial_transform[i])) accepted.push_back(axes[i].axis);
         for (std::size_t i = first; i < first + 3 && i < axes.size(); ++i) {
             if (!isIdle(j.spatial_transform[i])) continue;
-            for (const Vec3& candidate : {axes[i].axis, Vec3{1, 0, 0}, Vec3{0, 1, 0},
-                                          Vec3{0, 0, 1}}) {
+            for (const Vec3& candidate :
+                 {axes[i].axis, Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}}) {
                 bool free = true;
                 for (const Vec3& a : accepted) free = free && !colinear(a, candidate);
                 if (!free) continue;

@@ -54,9 +54,8 @@ void importMillard(ImportContext& context, const OsimMuscle& m) {
     auto& s = addMuscle<DeGrooteMuscleSpec>(context, m);
     const auto& p = std::get<OsimMillardParameters>(m.parameters);
     s.max_contraction_velocity = m.max_contraction_velocity;
-    s.passive_fiber_strain_at_one_norm_force =
-        p.FiberForceLengthCurve.strain_at_one_norm_force -
-        p.FiberForceLengthCurve.strain_at_zero_force;
+    s.passive_fiber_strain_at_one_norm_force = p.FiberForceLengthCurve.strain_at_one_norm_force -
+                                               p.FiberForceLengthCurve.strain_at_zero_force;
     s.tendon_strain_at_one_norm_force = p.TendonForceLengthCurve.strain_at_one_norm_force;
     context.substituted(m.where, osimMuscleTypeName(m.type), m.name,
                         "imported as <DeGrooteMuscle> (De Groote 2016's curves with Millard's "
@@ -89,8 +88,7 @@ void importMuscle(ImportContext& context, const OsimMuscle& m) {
 void importMuscles(ImportContext& context) {
     for (const OsimMuscle& m : context.model().muscles) importMuscle(context, m);
     if (!context.model().muscles.empty())
-        context.substituted(context.model().muscles.front().where, "Model",
-                            context.model().name,
+        context.substituted(context.model().muscles.front().where, "Model", context.model().name,
                             "every muscle's activation dynamics (time constants, minimum and "
                             "default activation), min_control, max_control, optimal_force and "
                             "maximum_pennation_angle are not used: handexo's studies solve the "

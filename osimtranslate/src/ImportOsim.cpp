@@ -14,8 +14,8 @@ void keepReaderOmissions(const OsimModel& model, std::vector<TranslationNote>& n
     for (const OsimOmission& o : model.omissions) {
         if (o.kind == OsimOmissionKind::NotRead) continue;
         const TranslationNoteKind kind = o.kind == OsimOmissionKind::Unsupported
-                                        ? TranslationNoteKind::LeftOut
-                                        : TranslationNoteKind::DisplayOnly;
+                                             ? TranslationNoteKind::LeftOut
+                                             : TranslationNoteKind::DisplayOnly;
         notes.push_back({kind, o.where, o.element, o.name, o.what});
     }
 }

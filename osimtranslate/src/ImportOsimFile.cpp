@@ -61,12 +61,11 @@ std::string commentText(std::string s) {
 std::string withHeader(const std::string& xml, const OsimModel& model) {
     const std::string header =
         "<!-- " +
-        commentText("Imported by `handexo import` from " + model.sourceFile +
-                    " (OpenSim model '" + model.name + "', format version " +
-                    std::to_string(model.version) +
+        commentText("Imported by `handexo import` from " + model.sourceFile + " (OpenSim model '" +
+                    model.name + "', format version " + std::to_string(model.version) +
                     "). What was left out or substituted is printed by the import and listed "
-                    "in docs/opensim.md.\n     Credits: " + model.credits +
-                    "\n     Publications: " + model.publications) +
+                    "in docs/opensim.md.\n     Credits: " +
+                    model.credits + "\n     Publications: " + model.publications) +
         " -->\n";
     const auto firstLine = xml.find('\n');
     return xml.substr(0, firstLine + 1) + header + xml.substr(firstLine + 1);

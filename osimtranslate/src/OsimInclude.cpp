@@ -18,8 +18,8 @@ ModelSpec readIncludedOsim(const std::string& path) {
 }  // namespace
 
 void registerOsimInclude(Registry& registry) {
-    registry.addIncludeFormat({".osim", "an OpenSim model (any version 10901-40600), translated",
-                               readIncludedOsim});
+    registry.addIncludeFormat(
+        {".osim", "an OpenSim model (any version 10901-40600), translated", readIncludedOsim});
 }
 
 }  // namespace handexo

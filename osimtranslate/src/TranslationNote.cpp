@@ -15,7 +15,8 @@ Diagnostic TranslationNote::diagnostic() const {
     return {where, element, name, what + " (--strict: an element left out is an error)"};
 }
 
-std::vector<TranslationNote> notesOf(const std::vector<TranslationNote>& notes, TranslationNoteKind kind) {
+std::vector<TranslationNote> notesOf(const std::vector<TranslationNote>& notes,
+                                     TranslationNoteKind kind) {
     std::vector<TranslationNote> out;
     for (const TranslationNote& n : notes)
         if (n.kind == kind) out.push_back(n);

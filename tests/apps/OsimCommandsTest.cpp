@@ -38,7 +38,8 @@ TEST(OsimCommands, ImportStrictRefusesWhatIsLeftOut) {
     write(dir, "small.osim", withActuator());
     const CommandResult strict = runHandexo("import small.osim --out small.xml --strict", dir);
     EXPECT_EQ(strict.code, 2);
-    EXPECT_NE(strict.err.find("error: CoordinateActuator 'drive'"), std::string::npos) << strict.err;
+    EXPECT_NE(strict.err.find("error: CoordinateActuator 'drive'"), std::string::npos)
+        << strict.err;
     EXPECT_FALSE(fs::exists(dir / "small.xml"));
     const CommandResult loose = runHandexo("import small.osim --out small.xml", dir);
     EXPECT_EQ(loose.code, 0) << loose.err;

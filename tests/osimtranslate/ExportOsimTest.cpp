@@ -17,13 +17,14 @@ void compareRecords(const AttributeTable& table, const Record& a, const Record& 
                     const std::string& at, std::vector<std::string>& out) {
     for (const Attribute& attribute : table.attributes()) {
         const std::vector<double> x = attribute.numbers(a), y = attribute.numbers(b);
-        bool same = x.size() == y.size() && attribute.format(a).empty() == attribute.format(b).empty();
+        bool same =
+            x.size() == y.size() && attribute.format(a).empty() == attribute.format(b).empty();
         if (x.empty()) same = attribute.format(a) == attribute.format(b);
         for (std::size_t k = 0; same && k < x.size(); ++k)
             same = std::abs(x[k] - y[k]) <= 1e-12 * std::max({1.0, std::abs(x[k]), std::abs(y[k])});
         if (!same)
-            out.push_back(at + "." + attribute.name() + ": " + attribute.format(a) + " != " +
-                          attribute.format(b));
+            out.push_back(at + "." + attribute.name() + ": " + attribute.format(a) +
+                          " != " + attribute.format(b));
     }
     for (const ChildList& list : table.childLists()) {
         if (list.size(a) != list.size(b)) {
@@ -40,12 +41,12 @@ void compareRecords(const AttributeTable& table, const Record& a, const Record& 
 
 std::vector<std::string> differences(const ModelSpec& a, const ModelSpec& b) {
     std::vector<std::string> out;
-    if (a.size() != b.size()) out.push_back("sizes " + std::to_string(a.size()) + " != " +
-                                            std::to_string(b.size()));
+    if (a.size() != b.size())
+        out.push_back("sizes " + std::to_string(a.size()) + " != " + std::to_string(b.size()));
     for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
         if (a.at(i).typeName() != b.at(i).typeName() || a.at(i).name != b.at(i).name) {
-            out.push_back(a.at(i).typeName() + " '" + a.at(i).name + "' != " +
-                          b.at(i).typeName() + " '" + b.at(i).name + "'");
+            out.push_back(a.at(i).typeName() + " '" + a.at(i).name + "' != " + b.at(i).typeName() +
+                          " '" + b.at(i).name + "'");
             continue;
         }
         compareRecords(*importRegistry().get(a.at(i).typeName()).attributes, a.at(i), b.at(i),
@@ -76,8 +77,9 @@ TEST(ExportOsim, AnImportedModelComesBack) {
 }
 
 TEST(ExportOsim, ReferenceModelsComeBack) {
-    for (const char* file : {"arm26/arm26_v40000_myoconverter.osim",
-                             "arm26/arm26_v10901_core-ID.osim", "lee2015/2nd_Hand_Model_Mass.osim"}) {
+    for (const char* file :
+         {"arm26/arm26_v40000_myoconverter.osim", "arm26/arm26_v10901_core-ID.osim",
+          "lee2015/2nd_Hand_Model_Mass.osim"}) {
         HANDEXO_REQUIRE_REFERENCE(file);
         const ImportedModel a = importOsimFile(referenceFile(file).string());
         auto model = buildImported(a);
@@ -116,7 +118,7 @@ TEST(ExportOsim, TheShippedHandKeepsItsPathsThroughAnOsim) {
                 PathGeometry g1, g2;
                 m->bindPath(hand).calcGeometry(s1, g1, false);
                 again->findComponentAs<Muscle>(m->name())->bindPath(*again).calcGeometry(s2, g2,
-                                                                                          false);
+                                                                                         false);
                 worst = std::max(worst, std::abs(g1.length - g2.length));
                 ASSERT_EQ(g1.momentArms.size(), g2.momentArms.size());
                 for (std::size_t k = 0; k < g1.momentArms.size(); ++k)
@@ -135,7 +137,8 @@ TEST(ExportOsim, WhatOpenSimCannotHoldIsLeftOutAtItsLine) {
     const ExportedModel exported = exportOsim(model, "m");
     const auto leftOut = notesOf(exported.notes, TranslationNoteKind::LeftOut);
     ASSERT_EQ(leftOut.size(), 1u);
-    EXPECT_EQ(leftOut[0].str().rfind("exo.xml:4: warning: CoordinateSpringDamper 'spring': ", 0), 0u)
+    EXPECT_EQ(leftOut[0].str().rfind("exo.xml:4: warning: CoordinateSpringDamper 'spring': ", 0),
+              0u)
         << leftOut[0].str();
 }
 

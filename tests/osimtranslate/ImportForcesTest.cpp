@@ -40,8 +40,8 @@ TEST(ImportForces, ALimitOnARotationActsAsOpenSimsInDegrees) {
 }
 
 TEST(ImportForces, ALimitOnATranslationKeepsItsUnits) {
-    const ImportedModel m = importText(osim40600(
-        osimBody("b"), osimJoint("SliderJoint", "j", "b", osimCoordinate("q")), kLimit));
+    const ImportedModel m = importText(
+        osim40600(osimBody("b"), osimJoint("SliderJoint", "j", "b", osimCoordinate("q")), kLimit));
     const auto* limit = m.spec.findAs<CoordinateLimitForceSpec>("limit");
     ASSERT_TRUE(limit);
     EXPECT_EQ(limit->upper_limit, 40);

@@ -17,8 +17,8 @@ Vec3 moved(const std::string& type, const std::vector<std::string>& names,
            const std::vector<double>& values, const std::string& inner = "") {
     std::string coordinates;
     for (const std::string& n : names) coordinates += osimCoordinate(n);
-    const ImportedModel imported =
-        importText(osim40600(osimBody("b"), osimJoint(type, "j", "b", coordinates, "0 1 0", inner)));
+    const ImportedModel imported = importText(
+        osim40600(osimBody("b"), osimJoint(type, "j", "b", coordinates, "0 1 0", inner)));
     auto model = buildImported(imported);
     SimTK::State s = model->initialState();
     for (std::size_t i = 0; i < names.size(); ++i) setQ(*model, s, names[i], values[i]);
@@ -33,8 +33,7 @@ void expectNear(const Vec3& a, const Vec3& b) {
 const Vec3 kF(0, 1, 0);  // the joint frame F's origin in ground
 
 TEST(ImportJoints, PinJointTurnsAboutTheJointFramesZ) {
-    expectNear(moved("PinJoint", {"q"}, {0.7}),
-               kF + Rotation(0.7, SimTK::ZAxis) * kStation);
+    expectNear(moved("PinJoint", {"q"}, {0.7}), kF + Rotation(0.7, SimTK::ZAxis) * kStation);
 }
 
 TEST(ImportJoints, SliderJointMovesAlongTheJointFramesX) {
@@ -47,8 +46,8 @@ TEST(ImportJoints, UniversalJointTurnsAboutXThenTheNewY) {
 }
 
 TEST(ImportJoints, GimbalJointTurnsBodyFixedXYZ) {
-    const Rotation R = Rotation(0.4, SimTK::XAxis) * Rotation(-0.3, SimTK::YAxis) *
-                       Rotation(0.2, SimTK::ZAxis);
+    const Rotation R =
+        Rotation(0.4, SimTK::XAxis) * Rotation(-0.3, SimTK::YAxis) * Rotation(0.2, SimTK::ZAxis);
     expectNear(moved("GimbalJoint", {"x", "y", "z"}, {0.4, -0.3, 0.2}), kF + R * kStation);
 }
 
@@ -106,7 +105,8 @@ TEST(ImportJoints, CoordinatePropertiesCarryOver) {
     const std::string c =
         "<Coordinate name=\"q\"><default_value>0.2</default_value><default_speed_value>0.5"
         "</default_speed_value><range>-1 1.5</range><clamped>true</clamped></Coordinate>";
-    const ImportedModel m = importText(osim40600(osimBody("b"), osimJoint("PinJoint", "j", "b", c)));
+    const ImportedModel m =
+        importText(osim40600(osimBody("b"), osimJoint("PinJoint", "j", "b", c)));
     const auto* pin = m.spec.findAs<PinJointSpec>("j");
     ASSERT_TRUE(pin);
     EXPECT_EQ(pin->coordinate, "q");
@@ -119,9 +119,11 @@ TEST(ImportJoints, CoordinatePropertiesCarryOver) {
 }
 
 TEST(ImportJoints, ADefaultOutsideTheRangeWidensTheRangeWithANote) {
-    const std::string c = "<Coordinate name=\"q\"><default_value>2</default_value><range>-1 1"
-                          "</range></Coordinate>";
-    const ImportedModel m = importText(osim40600(osimBody("b"), osimJoint("PinJoint", "j", "b", c)));
+    const std::string c =
+        "<Coordinate name=\"q\"><default_value>2</default_value><range>-1 1"
+        "</range></Coordinate>";
+    const ImportedModel m =
+        importText(osim40600(osimBody("b"), osimJoint("PinJoint", "j", "b", c)));
     EXPECT_EQ(m.spec.findAs<PinJointSpec>("j")->range_max, 2);
     ASSERT_EQ(countNotes(m, TranslationNoteKind::Substituted), 1u);
     EXPECT_NE(notesOf(m.notes, TranslationNoteKind::Substituted)[0].str().find("m.osim:"),
@@ -135,9 +137,8 @@ TEST(ImportJoints, AnAxisOfTwoCoordinatesIsAnErrorAtItsLine) {
                       std::string("<coordinates>q</coordinates>").size(),
                       "<coordinates>q p</coordinates>");
     const std::string text = osim40600(
-        osimBody("b"),
-        osimJoint("CustomJoint", "j", "b", osimCoordinate("q") + osimCoordinate("p"), "0 1 0",
-                  transform));
+        osimBody("b"), osimJoint("CustomJoint", "j", "b", osimCoordinate("q") + osimCoordinate("p"),
+                                 "0 1 0", transform));
     const std::string error = inputErrorOf([&] { importText(text); });
     EXPECT_NE(error.find("m.osim:"), std::string::npos) << error;
     EXPECT_NE(error.find("follows 2 coordinates"), std::string::npos) << error;

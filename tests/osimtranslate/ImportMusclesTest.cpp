@@ -23,17 +23,17 @@ std::string muscle(const std::string& type, const std::string& properties) {
 }
 
 ImportedModel withMuscle(const std::string& m) {
-    return importText(osim40600(osimBody("b"),
-                                osimJoint("PinJoint", "j", "b", osimCoordinate("q")), m));
+    return importText(
+        osim40600(osimBody("b"), osimJoint("PinJoint", "j", "b", osimCoordinate("q")), m));
 }
 
 TEST(ImportMuscles, ThelenBecomesAHillMuscleWithItsParameters) {
-    const ImportedModel m = withMuscle(muscle(
-        "Thelen2003Muscle",
-        "<pennation_angle_at_optimal>0.2</pennation_angle_at_optimal><FmaxTendonStrain>0.05"
-        "</FmaxTendonStrain><KshapeActive>0.4</KshapeActive><Af>0.3</Af>"
-        "<max_contraction_velocity>8</max_contraction_velocity>"
-        "<ignore_tendon_compliance>true</ignore_tendon_compliance>"));
+    const ImportedModel m = withMuscle(
+        muscle("Thelen2003Muscle",
+               "<pennation_angle_at_optimal>0.2</pennation_angle_at_optimal><FmaxTendonStrain>0.05"
+               "</FmaxTendonStrain><KshapeActive>0.4</KshapeActive><Af>0.3</Af>"
+               "<max_contraction_velocity>8</max_contraction_velocity>"
+               "<ignore_tendon_compliance>true</ignore_tendon_compliance>"));
     const auto* h = m.spec.findAs<HillMuscleSpec>("m");
     ASSERT_TRUE(h);
     EXPECT_EQ(h->max_isometric_force, 300);
@@ -56,10 +56,10 @@ TEST(ImportMuscles, ThelenBecomesAHillMuscleWithItsParameters) {
 }
 
 TEST(ImportMuscles, MillardBecomesADeGrooteMuscleWithANote) {
-    const ImportedModel m = withMuscle(muscle(
-        "Millard2012EquilibriumMuscle",
-        "<TendonForceLengthCurve><strain_at_one_norm_force>0.04</strain_at_one_norm_force>"
-        "</TendonForceLengthCurve>"));
+    const ImportedModel m = withMuscle(
+        muscle("Millard2012EquilibriumMuscle",
+               "<TendonForceLengthCurve><strain_at_one_norm_force>0.04</strain_at_one_norm_force>"
+               "</TendonForceLengthCurve>"));
     const auto* d = m.spec.findAs<DeGrooteMuscleSpec>("m");
     ASSERT_TRUE(d);
     EXPECT_EQ(d->tendon_strain_at_one_norm_force, 0.04);

@@ -3,9 +3,8 @@
 // include format, an .osim document around some elements, importing and building it, and
 // coordinates and muscle paths of the built model.
 
-#include <gtest/gtest.h>
-
 #include <Simbody.h>
+#include <gtest/gtest.h>
 
 #include <memory>
 #include <string>
@@ -40,8 +39,8 @@ inline const Registry& importRegistry() {
 inline std::string osim40600(const std::string& bodies, const std::string& joints,
                              const std::string& forces = "", const std::string& more = "") {
     return "<OpenSimDocument Version=\"40600\">\n<Model name=\"m\">\n<gravity>0 -9.8 0</gravity>\n"
-           "<BodySet name=\"bodyset\"><objects>\n" + bodies +
-           "\n</objects></BodySet>\n<JointSet name=\"jointset\"><objects>\n" + joints +
+           "<BodySet name=\"bodyset\"><objects>\n" +
+           bodies + "\n</objects></BodySet>\n<JointSet name=\"jointset\"><objects>\n" + joints +
            "\n</objects></JointSet>\n<ForceSet name=\"forceset\"><objects>\n" + forces +
            "\n</objects></ForceSet>\n" + more + "</Model>\n</OpenSimDocument>\n";
 }
@@ -57,8 +56,7 @@ inline std::string osimBody(const std::string& name) {
 /// `coordinates` (the Coordinate elements) and `inner` (a SpatialTransform, say).
 inline std::string osimJoint(const std::string& type, const std::string& name,
                              const std::string& child, const std::string& coordinates,
-                             const std::string& parentAt = "0 0 0",
-                             const std::string& inner = "") {
+                             const std::string& parentAt = "0 0 0", const std::string& inner = "") {
     return "<" + type + " name=\"" + name +
            "\"><socket_parent_frame>ground_offset</socket_parent_frame>"
            "<socket_child_frame>child_offset</socket_child_frame><coordinates>" +
@@ -94,8 +92,7 @@ inline void setQ(const Model& model, SimTK::State& s, const std::string& name, d
 /// p_G of `station` (in body `body`'s frame) at `state` (realized to Position).
 inline SimTK::Vec3 stationInGround(const Model& model, const SimTK::State& state,
                                    const std::string& body, const SimTK::Vec3& station) {
-    const SimTK::MobilizedBody& b =
-        model.matter().getMobilizedBody(model.built().bodyIndex(body));
+    const SimTK::MobilizedBody& b = model.matter().getMobilizedBody(model.built().bodyIndex(body));
     return b.findStationLocationInGround(state, station);
 }
 

@@ -6,12 +6,12 @@
 /// \par Mapping (docs/opensim.md has the whole table and each difference)
 /// | OpenSim | handexo |
 /// |---|---|
-/// | Body (mass, mass_center, inertia; .obj/.stl meshes) | `<Body>` with `<Geometry shape="mesh">` |
-/// | WrapSphere, WrapCylinder, WrapEllipsoid, WrapTorus | the same element, `body` = its body |
+/// | Body (mass properties; .obj/.stl meshes) | `<Body>`, `<Geometry shape="mesh">` |
+/// | WrapSphere, WrapCylinder, WrapEllipsoid, WrapTorus | the same element on its body |
 /// | WeldJoint, BallJoint, GimbalJoint, PlanarJoint, FreeJoint, CustomJoint | the same element |
 /// | PinJoint (about F's z) | `<PinJoint axis="0 0 1">` |
 /// | SliderJoint (along F's x) | `<SliderJoint axis="1 0 0">` |
-/// | UniversalJoint (about x, then the new y) | `<TwoAxisJoint first_axis="1 0 0" second_axis="0 1 0">` |
+/// | UniversalJoint (about x, then the new y) | `<TwoAxisJoint>`, axes x then y |
 /// | Coordinate (default value and speed, range, locked, clamped) | the joint's coordinate |
 /// | CoordinateCouplerConstraint (one independent coordinate) | the same element |
 /// | CoordinateLimitForce (degrees for a rotational coordinate) | the same element, SI |
@@ -23,7 +23,7 @@
 /// | gravity | `<Gravity name="gravity">` |
 /// Everything else OpenSim uses (the reader's Unsupported omissions, and what the translation
 /// cannot hold: a coupler of several coordinates, a prescribed coordinate, a disabled force, a
-/// .vtp mesh, ...) is an TranslationNote of kind LeftOut.
+/// .vtp mesh, ...) is a TranslationNote of kind LeftOut.
 
 #include <string>
 #include <vector>
@@ -45,8 +45,8 @@ struct ImportedModel {
     std::vector<TranslationNote> notes;  ///< in file order, the reader's omissions first
 };
 
-/// The handexo model of `model` (mesh files as absolute paths). Throws InputError (at the .osim line) for what cannot be
-/// translated at all (a function handexo cannot evaluate in a joint, say).
+/// The handexo model of `model` (mesh files as absolute paths). Throws InputError (at the .osim
+/// line) for what cannot be translated at all (a function handexo cannot evaluate in a joint, say).
 ImportedModel importOsim(const OsimModel& model, const ImportOsimOptions& options = {});
 
 /// readOsim then importOsim.

@@ -33,6 +33,7 @@ struct TranslationNote {
 };
 
 /// The notes of `kind` among `notes`.
-std::vector<TranslationNote> notesOf(const std::vector<TranslationNote>& notes, TranslationNoteKind kind);
+std::vector<TranslationNote> notesOf(const std::vector<TranslationNote>& notes,
+                                     TranslationNoteKind kind);
 
 }  // namespace handexo
