@@ -85,6 +85,11 @@ void importOsimToFile(const ImportOsimFileOptions& options, const Registry& regi
     readModelString(xml, registry, options.output);
     printNotes(imported.notes, warnings);
     writeFileAtomically(options.output, xml);
+    warnings << "handexo import: wrote " << options.output << " (" << imported.spec.size()
+             << " components; " << notesOf(imported.notes, TranslationNoteKind::LeftOut).size()
+             << " left out, " << notesOf(imported.notes, TranslationNoteKind::Substituted).size()
+             << " substituted, " << notesOf(imported.notes, TranslationNoteKind::Renamed).size()
+             << " renamed)\n";
 }
 
 }  // namespace handexo

@@ -182,6 +182,34 @@ TEST(ImportOsim, Arm26InEveryVersionGivesTheSameLengthsAndMomentArms) {
     }
 }
 
+TEST(ImportOsim, EveryReferenceModelImportsAndBuilds) {
+    // every .osim of the reference folder, 10901 to 40000, with nothing left out but the gait
+    // model's CoordinateActuators (reserve and lumbar torques)
+    const std::map<std::string, std::size_t> files = {
+        {"arm26/arm26_v10901_core-ID.osim", 0},
+        {"arm26/arm26_v10902_core-JNI_arm26_20.osim", 0},
+        {"arm26/arm26_v20302_core-CMC.osim", 0},
+        {"arm26/arm26_v20303_core-Tests-shared.osim", 0},
+        {"arm26/arm26_v30000_core-Analyze.osim", 0},
+        {"arm26/arm26_v40000_opensim-models.osim", 0},
+        {"arm26/arm26_v40000_myoconverter.osim", 0},
+        {"lee2015/2nd_Hand_Model_Mass.osim", 0},
+        {"muscle-lengths/subject_walk_armless_18musc_v30000.osim", 15},
+        {"muscle-lengths/walk_gait1018_subject01_v30000.osim", 0},
+        {"wrist-hand/wrist_v10905_core-JNI.osim", 0},
+        {"wrapping/WrapPathCustomJointMomentArmTest_v20001.osim", 0},
+        {"wrapping/test_wrapAllVis_v30000.osim", 0},
+        {"wrapping/testWrapObject_updateFromXMLNode30515_v20302.osim", 0}};
+    for (const auto& [file, leftOut] : files) {
+        HANDEXO_REQUIRE_REFERENCE(file);
+        const ImportedModel m = importOsimFile(referenceFile(file).string());
+        EXPECT_EQ(countNotes(m, TranslationNoteKind::LeftOut), leftOut) << file;
+        for (const TranslationNote& n : notesOf(m.notes, TranslationNoteKind::LeftOut))
+            EXPECT_EQ(n.element, "CoordinateActuator") << n.str();
+        EXPECT_NO_THROW(buildImported(m)) << file;
+    }
+}
+
 TEST(ImportOsim, TheSmallModelInFourVersionsImportsToOneHandexoModel) {
     const std::string reference =
         writeModelXml(importText(kSmallModel40600).spec, importRegistry());

@@ -17,7 +17,8 @@ struct ImportOsimFileOptions {
     bool strict = false;
 };
 
-/// Writes the model; the notes go to `warnings` one a line. Throws InputError for a file that
+/// Writes the model; the notes go to `warnings` one a line, then a line saying what was written
+/// and how many notes of each kind there were. Throws InputError for a file that
 /// cannot be read or translated (with `strict`: for every element left out, all at once) and
 /// for a translation that does not build; IoError when the output cannot be written.
 void importOsimToFile(const ImportOsimFileOptions& options, const Registry& registry,
