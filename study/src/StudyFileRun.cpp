@@ -7,6 +7,7 @@
 #include "handexo/study/RunFiles.h"
 #include "handexo/study/StudyEdit.h"
 #include "handexo/study/StudySettings.h"
+#include "handexo/study/SummaryKeys.h"
 
 namespace handexo {
 
@@ -18,6 +19,9 @@ StudyRun runStudyFile(const StudyFileRunOptions& options, const Registry& regist
     const Model model(std::move(spec), registry);
     const HybridStudy study(model);
     StudyRun run = study.run(model.initialState(), progress);
+    // what reading said (an included .osim's notes) goes with the run's own warnings
+    for (const std::string& w : model.spec().warnings)
+        run.summary[summary_keys::kWarnings].push_back(w);
     RunFileOptions files;
     files.states = true;
     files.modelXml = runModelXml(model.spec(), registry);
