@@ -17,6 +17,10 @@ void addImportCommand(CLI::App& app) {
     cmd->add_option("--out", options->output, "the handexo model file to write (.xml)")->required();
     cmd->add_flag("--strict", options->strict,
                   "an element left out is an error (exit 2, nothing written), not a warning");
+    cmd->add_flag("--apply-renamed-defaults", options->applyRenamedDefaults,
+                  "apply <defaults> written under a renamed type (Lee et al.'s "
+                  "Schutte1993Muscle), as the OpenSim that wrote the file did; OpenSim 4 skips "
+                  "them");
     cmd->callback([options] { importOsimToFile(*options, registry(), std::cerr); });
 }
 

@@ -41,7 +41,9 @@ void importThelen(ImportContext& context, const OsimMuscle& m) {
 // legacy set whose tendon reaches F0 at 3.3 % strain as the SIMM tendon curve does
 void importSimmMuscle(ImportContext& context, const OsimMuscle& m) {
     auto& s = addMuscle<HillMuscleSpec>(context, m);
-    s.max_contraction_velocity = m.max_contraction_velocity;
+    // Schutte's and Delp's force-velocity does not use it: a file may leave it 0 (Lee et al.'s
+    // <defaults>); Thelen's then takes HillMuscle's default
+    if (m.max_contraction_velocity > 0) s.max_contraction_velocity = m.max_contraction_velocity;
     context.substituted(m.where, m.typeAsRead.empty() ? osimMuscleTypeName(m.type) : m.typeAsRead,
                         m.name,
                         "imported as <HillMuscle> (Thelen 2003 curves with HillMuscle's legacy "

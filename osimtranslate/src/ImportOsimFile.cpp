@@ -75,7 +75,9 @@ std::string withHeader(const std::string& xml, const OsimModel& model) {
 
 void importOsimToFile(const ImportOsimFileOptions& options, const Registry& registry,
                       std::ostream& warnings) {
-    const OsimModel model = readOsim(options.input);
+    ReadOsimOptions read;
+    read.applyRenamedDefaults = options.applyRenamedDefaults;
+    const OsimModel model = readOsim(options.input, read);
     ImportedModel imported = importOsim(model);
     if (options.strict) refuseLeftOut(imported.notes);
     // the translation must build, its errors at the .osim's lines, before anything is written

@@ -15,6 +15,8 @@ struct ImportOsimFileOptions {
     std::string input;   ///< the .osim file
     std::string output;  ///< the handexo model file to write
     bool strict = false;
+    /// apply `<defaults>` written under a renamed type (ReadOsim.h; OpenSim 4 skips them)
+    bool applyRenamedDefaults = false;
 };
 
 /// Writes the model; the notes go to `warnings` one a line, then a line saying what was written
