@@ -9,4 +9,5 @@ handexo_add_library(NAME osimtranslate
         src/ImportOsimFile.cpp
         src/ExportOsim.cpp src/ExportContext.cpp src/ExportFunctions.cpp src/ExportBodies.cpp
         src/ExportJoints.cpp src/ExportForces.cpp src/ExportMuscles.cpp src/ExportOsimFile.cpp
+        src/ExportMotion.cpp
     PUBLIC_DEPS handexo::opensim handexo::muscles handexo::core handexo::base)

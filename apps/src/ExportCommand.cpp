@@ -1,4 +1,5 @@
-// handexo export MODEL.xml --out MODEL.osim [--strict]: a handexo model as an OpenSim 4 file.
+// handexo export MODEL.xml --out MODEL.osim [--strict] [--motion RUN/states.csv]: a handexo model
+// as an OpenSim 4 file, and a run's states as its motion.
 
 #include <iostream>
 
@@ -18,6 +19,9 @@ void addExportCommand(CLI::App& app) {
     cmd->add_flag("--strict", options->strict,
                   "an element left out (no OpenSim equivalent) is an error (exit 2, nothing "
                   "written), not a warning");
+    cmd->add_option("--motion", options->motion,
+                    "a run's states.csv (handexo run --out RUN) to write as an OpenSim motion "
+                    "beside the model: MODEL.mot, coordinates in degrees (inDegrees=yes)");
     cmd->callback([options] { exportOsimToFile(*options, registry(), std::cerr); });
 }
 

@@ -6,6 +6,7 @@
 #include "handexo/base/XmlModel.h"
 #include "handexo/core/Model.h"
 #include "handexo/opensim/WriteOsim.h"
+#include "handexo/osimtranslate/ExportMotion.h"
 #include "handexo/osimtranslate/ExportOsim.h"
 
 namespace handexo {
@@ -23,7 +24,18 @@ void exportOsimToFile(const ExportOsimFileOptions& options, const Registry& regi
             warnings << n.str() << '\n';
     }
     if (!errors.empty()) throw InputError(errors);
+    // the motion first: states that do not fit the model leave no .osim behind either
+    Table motion;
+    if (!options.motion.empty()) {
+        motion = calcOsimMotion(model, readTable(options.motion), options.motion);
+        motion.name = std::filesystem::path(options.output).stem().string();
+    }
     writeOsim(exported.model, options.output);
+    if (!options.motion.empty()) writeSto(motion, motionFileOf(options));
+}
+
+std::string motionFileOf(const ExportOsimFileOptions& options) {
+    return std::filesystem::path(options.output).replace_extension(".mot").string();
 }
 
 }  // namespace handexo

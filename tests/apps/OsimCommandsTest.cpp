@@ -1,8 +1,10 @@
 // handexo import and export, and an .osim included in a model file, run as a user runs them.
 
+#include <algorithm>
 #include <filesystem>
 
 #include "CliTestSupport.h"
+#include "handexo/base/Table.h"
 #include "opensim/OsimFixtures.h"
 
 namespace handexo::test {
@@ -69,6 +71,35 @@ TEST(OsimCommands, ExportListsTheExoskeletonAsLeftOutAndImportsBack) {
     const CommandResult back = runHandexo("import hand_exo.osim --out back.xml", dir);
     EXPECT_EQ(back.code, 0) << back.err;
     EXPECT_EQ(runHandexo("validate back.xml", dir).code, 0);
+}
+
+TEST(OsimCommands, ExportWritesARunsMotionInDegreesBesideTheModel) {
+    // the paper's passive run: the MCP closes 0 -> 25 deg (in the .mot, in degrees) and opens
+    const fs::path dir = testScratch("handexo_osim_commands");
+    const CommandResult run = runHandexo(
+        "run " + modelFile("studies/paper_passive.xml") + " --out run --quiet", dir);
+    ASSERT_EQ(run.code, 0) << run.err;
+    const CommandResult r = runHandexo("export " + modelFile("hand_exo.xml") +
+                                           " --out hand.osim --motion run/states.csv",
+                                       dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    ASSERT_TRUE(fs::exists(dir / "hand.osim"));
+    const Table motion = readTable((dir / "hand.mot").string());
+    EXPECT_TRUE(motion.inDegrees);
+    EXPECT_EQ(motion.columns().front(), "time");
+    EXPECT_LT(motion.find("mcp_flexion_speed"), 0);
+    const std::vector<double>& mcp = motion.column("mcp_flexion");
+    EXPECT_NEAR(*std::max_element(mcp.begin(), mcp.end()), 25.0, 1e-6);
+    EXPECT_NEAR(mcp.front(), 0.0, 1e-12);
+    // states of another model: an error at the states file, and neither file written
+    write(dir, "other.csv", "time,elbow\n0,0\n");
+    const CommandResult bad = runHandexo("export " + modelFile("hand_exo.xml") +
+                                             " --out bad.osim --motion other.csv",
+                                         dir);
+    EXPECT_EQ(bad.code, 2);
+    EXPECT_NE(bad.err.find("other.csv:1"), std::string::npos) << bad.err;
+    EXPECT_FALSE(fs::exists(dir / "bad.osim"));
+    EXPECT_FALSE(fs::exists(dir / "bad.mot"));
 }
 
 TEST(OsimCommands, AModelFileIncludesAnOsim) {

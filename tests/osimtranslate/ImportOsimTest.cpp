@@ -84,11 +84,14 @@ struct Worst {
     }
 };
 
-// Muscles whose wrapped paths handexo's wrapping (muscles/, issue 22's second deliverable, in
-// progress) does not yet compute as OpenSim 4.4.1 does: TRIlong wraps over two cylinders and an
-// ellipsoid (3.3 mm in moment arm at shoulder 1.96 rad, 4.3 mm in length), BRA over the TRI
-// cylinder (0.21 mm near full extension). Their straight-line poses agree (BRA to 1e-17 m); each
-// is printed, and checked against 1e-4 m once the wrapping matches.
+// Muscles whose wrapped paths handexo computes otherwise than OpenSim 4.4.1, for reasons in
+// OpenSim (docs/wrapping-notes.md, "Measured against OpenSim 4.4.1"): BRA over one cylinder
+// (0.21 mm in moment arm near full extension: with one wrap OpenSim keeps its rough tangent
+// points), TRIlong over two cylinders and an ellipsoid (3.3 mm in moment arm, 4.3 mm in length:
+// from its second pass OpenSim measures the straight parts to the first pass's tangent points, a
+// stale cache). handexo keeps the consistent path; switching both behaviours on in an experiment
+// reproduced OpenSim's numbers to 6e-7 m. Their straight-line poses agree (BRA to 1e-17 m); each
+// is printed, and the other muscles are checked to 1e-4 m.
 const std::set<std::string> kWrappingPending = {"TRIlong", "BRA"};
 
 void expectWithinTenthOfMillimetre(const std::map<std::string, Worst>& worst,
@@ -96,7 +99,7 @@ void expectWithinTenthOfMillimetre(const std::map<std::string, Worst>& worst,
     for (const auto& [muscle, w] : worst) {
         std::cout << "arm26 " << what << " of " << muscle << ": largest difference from OpenSim "
                   << "4.4.1 " << w.error << " m (" << w.where << ")"
-                  << (kWrappingPending.count(muscle) ? " [wrapping pending]" : "") << "\n";
+                  << (kWrappingPending.count(muscle) ? " [differs from OpenSim: docs/wrapping-notes.md]" : "") << "\n";
         if (!kWrappingPending.count(muscle)) {
             EXPECT_LT(w.error, 1e-4) << muscle << " " << w.where;
         }
@@ -289,8 +292,9 @@ const char* kWalkLengths =
     "muscle-lengths/std_testGeometryPathWrapping_subject_walk_armless_muscle_lengths.sto";
 
 // As kWrappingPending: med_gas wraps its one segment over two cylinders (GasMed_at_shank, then
-// Gastroc_at_condyles) and differs by up to 5.6 mm (311 x the tolerance); every other muscle,
-// over one cylinder or none, agrees within 0.1 x the tolerance.
+// Gastroc_at_condyles) and differs by up to 5.6 mm (311 x the tolerance): OpenSim's stored
+// length uses the first pass's tangent points for the straight parts (docs/wrapping-notes.md);
+// every other muscle, over one cylinder or none, agrees within 0.1 x the tolerance.
 const std::set<std::string> kWalkWrappingPending = {"med_gas_l", "med_gas_r"};
 
 TEST(ImportOsim, SubjectWalkGivesOpenSimsMuscleLengthsOverItsMotion) {
@@ -302,7 +306,7 @@ TEST(ImportOsim, SubjectWalkGivesOpenSimsMuscleLengthsOverItsMotion) {
         const bool pending = kWalkWrappingPending.count(muscle) > 0;
         std::cout << "subject_walk " << muscle << ": largest difference " << w.error
                   << " x OpenSim's tolerance (" << w.where << ")"
-                  << (pending ? " [wrapping pending]" : "") << "\n";
+                  << (pending ? " [differs from OpenSim: docs/wrapping-notes.md]" : "") << "\n";
         if (!pending) {
             EXPECT_LT(w.error, 1.0) << muscle << " " << w.where;
         }
@@ -328,16 +332,18 @@ void setLeePose(const Model& model, SimTK::State& s, const std::map<std::string,
     model.system().realize(s, SimTK::Stage::Position);
 }
 
-TEST(ImportOsim, LeesHandGivesTheShippedHandsPathsWithoutWraps) {
-    HANDEXO_REQUIRE_REFERENCE(kLee);
+// the largest differences of length and moment arm between the shipped hand's five index
+// muscles and Lee's over a grid of index poses, both models with their wraps or both without
+void compareLeeWithTheShippedHand(bool withWraps, double& worstLength, double& worstArm,
+                                  int& wrapped) {
     ImportedModel lee = importOsimFile(referenceFile(kLee).string());
-    // wraps off: the shipped hand has none
-    for (std::size_t i = 0; i < lee.spec.size(); ++i)
-        if (auto* m = dynamic_cast<HillMuscleSpec*>(&lee.spec.upd(i))) m->path_wraps.clear();
+    ModelSpec handSpec = readModelFile(std::string(HANDEXO_MODELS_DIR) + "/hand.xml", importRegistry());
+    if (!withWraps)
+        for (ModelSpec* spec : {&lee.spec, &handSpec})
+            for (std::size_t i = 0; i < spec->size(); ++i)
+                if (auto* m = dynamic_cast<HillMuscleSpec*>(&spec->upd(i))) m->path_wraps.clear();
     auto leeModel = buildImported(lee);
-    auto hand = std::make_unique<Model>(
-        readModelFile(std::string(HANDEXO_MODELS_DIR) + "/hand.xml", importRegistry()),
-        importRegistry());
+    auto hand = std::make_unique<Model>(std::move(handSpec), importRegistry());
     const std::map<std::string, std::string> muscles = {
         {"EDC", "EDC2"}, {"EI", "EIP"}, {"FDS", "FDS2"}, {"FDP", "FDP2"}, {"FDI_radial", "RI2"}};
     const std::map<std::string, std::string> coordinates = {{"mcp_flexion", "mcp2_flexion"},
@@ -345,7 +351,9 @@ TEST(ImportOsim, LeesHandGivesTheShippedHandsPathsWithoutWraps) {
                                                             {"pip_flexion", "pm2_flexion"},
                                                             {"dip_flexion", "md2_flexion"}};
     SimTK::State sl = leeModel->initialState(), sh = hand->initialState();
-    double worstLength = 0, worstArm = 0;
+    worstLength = 0;
+    worstArm = 0;
+    wrapped = 0;  // paths of the shipped hand that wrap, over the grid
     std::string whereLength, whereArm;
     for (double mcp : {0.0, 0.5, 1.0, 1.5})
         for (double abd : {-0.2, 0.0, 0.2})
@@ -363,6 +371,7 @@ TEST(ImportOsim, LeesHandGivesTheShippedHandsPathsWithoutWraps) {
                 hand->system().realize(sh, SimTK::Stage::Position);
                 for (const auto& [h, l] : muscles) {
                     PathAt a = pathOf(*hand, sh, h), b = pathOf(*leeModel, sl, l);
+                    wrapped += a.wraps;
                     const std::string at = h + " at mcp " + std::to_string(mcp) + " abd " +
                                            std::to_string(abd) + " pip " + std::to_string(pip);
                     if (std::abs(a.length - b.length) > worstLength) {
@@ -378,11 +387,32 @@ TEST(ImportOsim, LeesHandGivesTheShippedHandsPathsWithoutWraps) {
                     }
                 }
             }
-    std::cout << "Lee's hand vs models/hand.xml: lengths differ by at most " << worstLength
-              << " m (" << whereLength << "), moment arms by " << worstArm << " m (" << whereArm
-              << ")\n";
-    EXPECT_LT(worstLength, 1e-9) << whereLength;
-    EXPECT_LT(worstArm, 1e-9) << whereArm;
+    std::cout << "Lee's hand vs models/hand.xml " << (withWraps ? "with" : "without")
+              << " wraps: lengths differ by at most " << worstLength << " m (" << whereLength
+              << "), moment arms by " << worstArm << " m (" << whereArm << ")\n";
+}
+
+TEST(ImportOsim, LeesHandGivesTheShippedHandsPathsWithoutWraps) {
+    HANDEXO_REQUIRE_REFERENCE(kLee);
+    double length = 0, arm = 0;
+    int wrapped = 0;
+    compareLeeWithTheShippedHand(false, length, arm, wrapped);
+    EXPECT_EQ(wrapped, 0);
+    EXPECT_LT(length, 1e-9);
+    EXPECT_LT(arm, 1e-9);
+}
+
+TEST(ImportOsim, LeesHandGivesTheShippedHandsWrappedPaths) {
+    // the shipped hand carries Lee's wrap objects, the four of Lee's lunate moved onto the hand
+    // by the lunate's zero-pose offset (models/hand_muscles.xml): the same surfaces in ground
+    HANDEXO_REQUIRE_REFERENCE(kLee);
+    double length = 0, arm = 0;
+    int wrapped = 0;
+    compareLeeWithTheShippedHand(true, length, arm, wrapped);
+    std::cout << wrapped << " of 180 paths wrap\n";
+    EXPECT_GT(wrapped, 0);
+    EXPECT_LT(length, 1e-9);
+    EXPECT_LT(arm, 1e-9);
 }
 
 }  // namespace
