@@ -67,7 +67,7 @@ private:
     }
 };
 
-Registry registry() {
+Registry legTypes() {
     Registry r = test::muscleRegistry();
     r.add<TestJointSpec, TestJoint>("a joint on a mobilizer of the test's",
                                     TestJoint::attributes());
@@ -96,26 +96,10 @@ const char* kKnee =
 const char* kKneeWrap =
     R"(<WrapCylinder name="KneeWrap" body="ground" radius="0.03" length="0.1" quadrant="x"/>)";
 
-struct Leg {
-    Registry reg = registry();
-    std::unique_ptr<Model> model;
-    MusclePath path;
-    explicit Leg(const std::string& xml)
-        : model(test::buildModel(xml, reg)),
-          path(model->findComponentAs<HillMuscle>("m")->bindPath(*model)) {}
-    SimTK::State at(double q, double u = 0) const {
-        SimTK::State s = model->initialState();
-        test::setCoordinate(*model, s, "q", q);
-        s.updU()[model->built().uIndex(s, "q")] = u;
-        model->system().realize(s, SimTK::Stage::Velocity);
-        return s;
-    }
-    double length(double q) const { return path.calcLength(at(q)); }
-    double momentArm(double q) const {
-        PathGeometry g;
-        path.calcGeometry(at(q), g, false);
-        return g.momentArms.at(0);
-    }
+// the path over the test's knee, with its moment arm and generalized force
+struct Leg : test::OneCoordinatePath {
+    explicit Leg(const std::string& xml) : OneCoordinatePath(xml, legTypes()) {}
+    double momentArm(double q) const { return geometry(q, false).momentArms.at(0); }
     // the generalized force on q of the muscle's force element at tension T
     double generalizedForce(SimTK::State s, double T) const {
         model->findComponentAs<HillMuscle>("m")->bindTension(*model).set(s, T);

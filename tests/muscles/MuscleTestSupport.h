@@ -1,6 +1,7 @@
 #pragma once
 // Shared by the muscle tests: registries, the full hand model and pose setting.
 
+#include <cstdio>
 #include <memory>
 #include <string>
 
@@ -9,6 +10,8 @@
 #include "handexo/core/CoreTypes.h"
 #include "handexo/core/Model.h"
 #include "handexo/core/SystemBuilder.h"
+#include "handexo/muscles/Muscle.h"
+#include "handexo/muscles/MusclePath.h"
 #include "handexo/muscles/MuscleTypes.h"
 
 namespace handexo::test {
@@ -39,6 +42,41 @@ inline void setCoordinate(const Model& model, SimTK::State& state, const std::st
 
 inline double deg(double degrees) {
     return degrees * SimTK::Pi / 180.0;
+}
+
+/// A model whose muscle "m" spans one coordinate "q", and m's path bound to it: the path at a
+/// value and speed of q (the state realized to Velocity), its length and its geometry.
+struct OneCoordinatePath {
+    Registry registry;
+    std::unique_ptr<Model> model;
+    MusclePath path;
+    OneCoordinatePath(const std::string& xml, Registry types)
+        : registry(std::move(types)),
+          model(buildModel(xml, registry)),
+          path(model->findComponentAs<Muscle>("m")->bindPath(*model)) {}
+    explicit OneCoordinatePath(const std::string& xml)
+        : OneCoordinatePath(xml, muscleRegistry()) {}
+
+    SimTK::State at(double q, double u = 0) const {
+        SimTK::State s = model->initialState();
+        setCoordinate(*model, s, "q", q);
+        s.updU()[model->built().uIndex(s, "q")] = u;
+        model->system().realize(s, SimTK::Stage::Velocity);
+        return s;
+    }
+    double length(double q) const { return path.calcLength(at(q)); }
+    PathGeometry geometry(double q, bool withSpeed = true) const {
+        PathGeometry g;
+        path.calcGeometry(at(q), g, withSpeed);
+        return g;
+    }
+};
+
+/// `x` in the shortest text that reads back to it (for model text built in a test).
+inline std::string number(double x) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.17g", x);
+    return text;
 }
 
 }  // namespace handexo::test

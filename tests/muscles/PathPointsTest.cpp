@@ -13,11 +13,7 @@
 namespace handexo {
 namespace {
 
-std::string number(double x) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.17g", x);
-    return text;
-}
+using test::number;
 
 // an arm turning about z at the origin (q) and a hand turning about z at the arm's (0, -0.3, 0)
 // (q2, range [-1, 1]); a muscle with the given path

@@ -16,11 +16,7 @@
 namespace handexo {
 namespace {
 
-std::string number(double x) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.17g", x);
-    return text;
-}
+using test::number;
 
 std::string vec(const SimTK::Vec3& v) {
     return number(v[0]) + " " + number(v[1]) + " " + number(v[2]);
@@ -53,28 +49,7 @@ struct PinnedPath {
     }
 };
 
-struct Built {
-    Registry registry = test::muscleRegistry();
-    std::unique_ptr<Model> model;
-    MusclePath path;
-    explicit Built(const std::string& xml)
-        : model(test::buildModel(xml, registry)),
-          path(model->findComponentAs<HillMuscle>("m")->bindPath(*model)) {}
-
-    SimTK::State at(double q, double u = 0) const {
-        SimTK::State s = model->initialState();
-        test::setCoordinate(*model, s, "q", q);
-        s.updU()[model->built().uIndex(s, "q")] = u;
-        model->system().realize(s, SimTK::Stage::Velocity);
-        return s;
-    }
-    double length(double q) const { return path.calcLength(at(q)); }
-    PathGeometry geometry(double q) const {
-        PathGeometry g;
-        path.calcGeometry(at(q), g, true);
-        return g;
-    }
-};
+using Built = test::OneCoordinatePath;
 
 bool wraps(const PathGeometry& g) {
     for (const PathPointTag& t : g.tags)
