@@ -6,12 +6,14 @@ HANDEXO_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 BUILD_DIR=${HANDEXO_BUILD_DIR:-$HANDEXO_ROOT/build}
 JOBS=${HANDEXO_JOBS:-$(nproc)}
 
-# Debian 12 packages handexo builds and runs with
+# Debian 12 packages handexo builds and runs with (xz-utils and patch unpack and patch the
+# Release Simbody's source, below; a minimal Debian 12 has neither for sure)
 HANDEXO_PACKAGES=(
     build-essential cmake pkg-config
     libsimbody-dev coinor-libipopt-dev libeigen3-dev libtinyxml2-dev
     libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
     gnuplot-nox libmatio-dev libnlopt-cxx-dev
+    xz-utils patch
 )
 # and what scripts/test needs beyond them: Open MPI for the MPI build of handexo sweep, Python
 # for scripts/check-layers
