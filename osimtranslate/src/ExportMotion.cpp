@@ -1,7 +1,5 @@
 #include "handexo/osimtranslate/ExportMotion.h"
 
-#include <filesystem>
-
 #include "handexo/base/Diagnostics.h"
 #include "handexo/core/Model.h"
 #include "handexo/core/SystemBuilder.h"
@@ -62,12 +60,6 @@ Table calcOsimMotion(const Model& model, const Table& states, const std::string&
         motion.appendRow(row);
     }
     return motion;
-}
-
-void writeOsimMotion(const Model& model, const std::string& statesFile, const std::string& motFile) {
-    Table motion = calcOsimMotion(model, readTable(statesFile), statesFile);
-    motion.name = std::filesystem::path(motFile).stem().string();
-    writeSto(motion, motFile);
 }
 
 }  // namespace handexo

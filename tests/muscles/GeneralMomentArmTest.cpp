@@ -104,15 +104,7 @@ struct Leg : test::OneCoordinatePath {
     double generalizedForce(SimTK::State s, double T) const {
         model->findComponentAs<HillMuscle>("m")->bindTension(*model).set(s, T);
         model->system().realize(s, SimTK::Stage::Velocity);
-        const SimTK::Force& f = model->built().forces().getForce(model->built().forceIndex("m"));
-        SimTK::Vector_<SimTK::SpatialVec> F(model->matter().getNumBodies(),
-                                            SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
-        SimTK::Vector_<SimTK::Vec3> particles(0);
-        SimTK::Vector mobility(s.getNU(), 0.0);
-        f.calcForceContribution(s, F, particles, mobility);
-        SimTK::Vector Q;
-        model->matter().multiplyBySystemJacobianTranspose(s, F, Q);
-        return (Q + mobility)[model->built().uIndex(s, "q")];
+        return test::muscleGeneralizedForces(*model, s, "m")[model->built().uIndex(s, "q")];
     }
 };
 

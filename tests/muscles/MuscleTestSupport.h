@@ -72,6 +72,22 @@ struct OneCoordinatePath {
     }
 };
 
+/// The generalized forces (one per u) of `muscle`'s force element alone at `state` (realized to
+/// Velocity): J^T of its body forces plus its mobility forces.
+inline SimTK::Vector muscleGeneralizedForces(const Model& model, const SimTK::State& state,
+                                             const std::string& muscle) {
+    const SimTK::Force& force =
+        model.built().forces().getForce(model.built().forceIndex(muscle));
+    SimTK::Vector_<SimTK::SpatialVec> bodyForces(model.matter().getNumBodies(),
+                                                 SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
+    SimTK::Vector_<SimTK::Vec3> particleForces(0);
+    SimTK::Vector mobilityForces(state.getNU(), 0.0);
+    force.calcForceContribution(state, bodyForces, particleForces, mobilityForces);
+    SimTK::Vector f;
+    model.matter().multiplyBySystemJacobianTranspose(state, bodyForces, f);
+    return f + mobilityForces;
+}
+
 /// `x` in the shortest text that reads back to it (for model text built in a test).
 inline std::string number(double x) {
     char text[32];

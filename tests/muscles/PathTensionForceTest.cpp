@@ -14,20 +14,6 @@ namespace {
 
 using test::deg;
 
-// the generalized forces of one muscle's force element alone
-SimTK::Vector muscleMobilityForces(const Model& model, const SimTK::State& s,
-                                   const std::string& muscle) {
-    const SimTK::Force& force = model.built().forces().getForce(model.built().forceIndex(muscle));
-    SimTK::Vector_<SimTK::SpatialVec> bodyForces(model.matter().getNumBodies(),
-                                                 SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
-    SimTK::Vector_<SimTK::Vec3> particleForces(0);
-    SimTK::Vector mobilityForces(s.getNU(), 0.0);
-    force.calcForceContribution(s, bodyForces, particleForces, mobilityForces);
-    SimTK::Vector f;
-    model.matter().multiplyBySystemJacobianTranspose(s, bodyForces, f);
-    return f + mobilityForces;
-}
-
 SimTK::State handState(const Model& model, double tension, const std::string& muscle) {
     SimTK::State s = model.initialState();
     test::setCoordinate(model, s, "mcp_flexion", deg(18));
@@ -50,7 +36,7 @@ TEST(PathTensionForce, GeneralizedForcesAreMomentArmTimesTension) {
         const MusclePath path = muscle->bindPath(*model);
         PathGeometry g;
         path.calcGeometry(s, g, false);
-        const SimTK::Vector Q = muscleMobilityForces(*model, s, muscle->name());
+        const SimTK::Vector Q = test::muscleGeneralizedForces(*model, s, muscle->name());
         for (const CoordinateInfo& c : model->built().coordinates()) {
             const int i = path.findCoordinate(c.name);
             const double expected = i < 0 ? 0.0 : g.momentArms[i] * T;
@@ -95,7 +81,7 @@ TEST(PathTensionForce, PowerIsMinusTensionTimesLengtheningSpeed) {
         SimTK::State s = handState(*model, T, muscle->name());
         for (int i = 0; i < s.getNU(); ++i) s.updU()[i] = speed(random);
         model->system().realize(s, SimTK::Stage::Velocity);
-        const SimTK::Vector Q = muscleMobilityForces(*model, s, muscle->name());
+        const SimTK::Vector Q = test::muscleGeneralizedForces(*model, s, muscle->name());
         const double power = ~Q * s.getU();
         EXPECT_NEAR(power, -T * muscle->bindPath(*model).calcLengtheningSpeed(s), 1e-12)
             << muscle->name();

@@ -217,15 +217,7 @@ TEST(WrappedMusclePath, MomentArmsAreMinusTheLengthsDerivativePerSurface) {
 SimTK::Vector muscleMobilityForces(const Model& model, SimTK::State s, double tension) {
     model.findComponentAs<HillMuscle>("m")->bindTension(model).set(s, tension);
     model.system().realize(s, SimTK::Stage::Velocity);
-    const SimTK::Force& force = model.built().forces().getForce(model.built().forceIndex("m"));
-    SimTK::Vector_<SimTK::SpatialVec> bodyForces(model.matter().getNumBodies(),
-                                                 SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
-    SimTK::Vector_<SimTK::Vec3> particleForces(0);
-    SimTK::Vector mobilityForces(s.getNU(), 0.0);
-    force.calcForceContribution(s, bodyForces, particleForces, mobilityForces);
-    SimTK::Vector f;
-    model.matter().multiplyBySystemJacobianTranspose(s, bodyForces, f);
-    return f + mobilityForces;
+    return test::muscleGeneralizedForces(model, s, "m");
 }
 
 TEST(WrappedMusclePath, ForceIsTensionTimesMomentArmAndItsPowerMinusTensionTimesSpeed) {

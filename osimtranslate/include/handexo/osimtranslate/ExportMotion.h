@@ -29,7 +29,4 @@ class Model;
 /// written when the table has it and skipped when not.
 Table calcOsimMotion(const Model& model, const Table& states, const std::string& file);
 
-/// Reads `statesFile`, and writes its motion for `model` to `motFile` atomically.
-void writeOsimMotion(const Model& model, const std::string& statesFile, const std::string& motFile);
-
 }  // namespace handexo
